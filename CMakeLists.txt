@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(kneering VERSION 0.1.0 DESCRIPTION "Bio-joint knee and compliant ring sensor" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(KNEERING_BUILD_APPS "Build kneering-cli (with the OSMesa renderer) and the scene" ON)
+option(KNEERING_BUILD_GUI "Build the Qt 6 desktop application" ON)
+option(KNEERING_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(KNEERING_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(KNEERING_SANITIZE "Build with AddressSanitizer and UBSan (core and its tests only)" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(KneeringWarnings)
+
+# Dependencies, in dependency order: core needs Eigen only.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+if(KNEERING_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonColor CommonTransforms FiltersCore FiltersSources
+    FiltersGeneral FiltersModeling RenderingCore RenderingOpenGL2 RenderingFreeType
+    RenderingAnnotation RenderingContext2D RenderingContextOpenGL2 ChartsCore
+    ViewsContext2D InteractionStyle InteractionWidgets IOImage ImagingCore)
+  find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+endif()
+if(KNEERING_BUILD_APPS AND KNEERING_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test)
+endif()
+if(KNEERING_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+if(KNEERING_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_subdirectory(core)
+if(KNEERING_BUILD_APPS)
+  add_subdirectory(ui)
+  add_subdirectory(app)
+endif()
+if(KNEERING_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(KNEERING_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+message(STATUS "kneering ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, apps ${KNEERING_BUILD_APPS}, "
+               "GUI ${KNEERING_BUILD_GUI}, tests ${KNEERING_BUILD_TESTS}, bench ${KNEERING_BUILD_BENCH}, "
+               "sanitize ${KNEERING_SANITIZE}")

@@ -1,0 +1,183 @@
+#include "cli_common.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+#include "kneering/errors.hpp"
+#include "kneering/units.hpp"
+
+namespace kneering::cli {
+
+void add_format_option(CLI::App* app, Format& format) {
+  app->add_option("--format", format, "Output format")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, Format>{{"csv", Format::Csv},
+                                                                       {"json", Format::Json}}))
+      ->default_str("csv");
+}
+
+namespace {
+
+std::string csv_cell(const nlohmann::json& v) {
+  if (v.is_number()) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.10g", v.get<double>());
+    return buf;
+  }
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_string()) return v.get<std::string>();
+  return v.dump();
+}
+
+// JSON has no inf/nan: write them as null.
+nlohmann::json json_cell(const nlohmann::json& v) {
+  if (v.is_number_float() && !std::isfinite(v.get<double>())) return nullptr;
+  return v;
+}
+
+}  // namespace
+
+void write_table(const Table& table, Format format, std::ostream& out) {
+  if (format == Format::Csv) {
+    for (size_t i = 0; i < table.columns.size(); ++i) out << (i ? "," : "") << table.columns[i];
+    out << "\n";
+    for (const auto& row : table.rows) {
+      for (size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << csv_cell(row[i]);
+      out << "\n";
+    }
+    for (const auto& [key, value] : table.summary.items()) out << "# " << key << "=" << csv_cell(value) << "\n";
+    return;
+  }
+  nlohmann::ordered_json doc;
+  doc["columns"] = table.columns;
+  doc["rows"] = nlohmann::ordered_json::array();
+  for (const auto& row : table.rows) {
+    nlohmann::ordered_json r = nlohmann::ordered_json::object();
+    for (size_t i = 0; i < row.size() && i < table.columns.size(); ++i) r[table.columns[i]] = json_cell(row[i]);
+    doc["rows"].push_back(std::move(r));
+  }
+  doc["summary"] = table.summary;
+  out << doc.dump(2) << "\n";
+}
+
+namespace {
+
+double parse_number(const std::string& text, const std::string& flag, const std::string& whole) {
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw InvalidInput(flag + " '" + whole + "': '" + text +
+                       "' is not a finite number (expected A:B:STEP or one value)");
+  return v;
+}
+
+}  // namespace
+
+std::vector<double> parse_range_deg(const std::string& text, const std::string& flag, double lo,
+                                    double hi) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  for (size_t pos; (pos = text.find(':', start)) != std::string::npos; start = pos + 1)
+    parts.push_back(text.substr(start, pos - start));
+  parts.push_back(text.substr(start));
+  if (parts.size() != 1 && parts.size() != 3)
+    throw InvalidInput(flag + " '" + text + "' is malformed (expected A:B:STEP or one value)");
+  std::vector<double> v;
+  for (const auto& p : parts) v.push_back(parse_number(p, flag, text));
+  for (double x : {v[0], parts.size() == 3 ? v[1] : v[0]})
+    require_in_range(flag, x, lo, hi, "deg");
+  if (parts.size() == 1) return {v[0]};
+  const double a = v[0], b = v[1], step = v[2];
+  if (!(step > 0)) throw InvalidInput(flag + " '" + text + "': STEP = " + format_number(step) + " must be > 0");
+  if (b < a) throw InvalidInput(flag + " '" + text + "': B = " + format_number(b) + " must be >= A = " + format_number(a));
+  const double n = std::floor((b - a) / step + 1e-9);
+  if (n > 1e6) throw InvalidInput(flag + " '" + text + "' has more than 1e6 points");
+  std::vector<double> out;
+  for (int i = 0; i <= static_cast<int>(n); ++i) out.push_back(std::min(a + i * step, b));
+  return out;
+}
+
+void add_ring_options(CLI::App* app, RingCliOptions& o) {
+  const std::string g = "Ring, knee and solver";
+  app->add_option("--material", o.material, "steel | titanium | aluminum | delrin | custom")
+      ->check(CLI::IsMember({"steel", "titanium", "aluminum", "delrin", "custom"}))
+      ->capture_default_str()->group(g);
+  app->add_option("--youngs-gpa", o.youngs_gpa, "E of --material custom, GPa (0, 10000]")->group(g);
+  app->add_option("--poisson", o.poisson, "nu of --material custom, (-1, 0.5)")->group(g);
+  app->add_option("--density-kg-m3", o.density, "density of --material custom, kg/m^3 [0, 1e5]")->group(g);
+  auto* aspect = app->add_option("--aspect", o.aspect, "section b/h [1, 100] (b = aspect * h)")->group(g);
+  auto* b = app->add_option("--b-mm", o.b_mm, "section width b, mm (default 6.35)")->group(g);
+  aspect->excludes(b);
+  app->add_option("--h-mm", o.h_mm, "section thickness h, mm")->capture_default_str()->group(g);
+  app->add_option("--radius-mm", o.radius_mm, "ring radius R, mm")->capture_default_str()->group(g);
+  app->add_option("--knee", o.knee, "knee the ring sits on: pin | bio (Model 3)")
+      ->check(CLI::IsMember({"pin", "bio"}))->capture_default_str()->group(g);
+  app->add_option("--offsets", o.offsets, "calf foot offsets: paper (9) | kinematic | none")
+      ->check(CLI::IsMember({"paper", "kinematic", "none"}))->capture_default_str()->group(g);
+  app->add_option("--torsion", o.torsion, "torsion constant: saint-venant | polar")
+      ->check(CLI::IsMember({"saint-venant", "polar"}))->capture_default_str()->group(g);
+  app->add_option("--formulation", o.formulation, "rod equations: paper (13 variables) | quaternion")
+      ->check(CLI::IsMember({"paper", "quaternion"}))->capture_default_str()->group(g);
+  app->add_flag("--self-weight", o.self_weight, "include the ring's weight along +Z")->group(g);
+  app->add_option("--nodes", o.nodes, "shooting nodes [2, 200]")->capture_default_str()->group(g);
+  app->add_option("--steps", o.steps, "RK4 steps per segment [1, 10000]")->capture_default_str()->group(g);
+  app->add_option("--tolerance", o.tolerance, "Newton stop, ||C||_inf (normalized) (0, 1e-2]")
+      ->capture_default_str()->group(g);
+  app->add_option("--max-iterations", o.max_iterations, "Newton iterations [1, 1000]")
+      ->capture_default_str()->group(g);
+  app->add_option("--jacobian", o.jacobian, "DC: variational | fd")
+      ->check(CLI::IsMember({"variational", "fd"}))->capture_default_str()->group(g);
+}
+
+RingDesign ring_design(const RingCliOptions& o) {
+  RingDesign d;
+  if (o.material == "custom") {
+    require_in_range("--youngs-gpa", o.youngs_gpa, 1e-6, 1e4, "GPa");
+    require_in_range("--poisson", o.poisson, -0.999, 0.499);
+    require_in_range("--density-kg-m3", o.density, 0, 1e5, "kg/m^3");
+    d.material = Material{"custom", o.youngs_gpa * 1e9, o.poisson, o.density};
+  } else {
+    if (o.youngs_gpa != 0 || o.poisson != 0 || o.density != 0)
+      throw InvalidInput("--youngs-gpa, --poisson and --density-kg-m3 need --material custom (got --material " +
+                         o.material + ")");
+    d.material = material_by_name(o.material);
+  }
+  require_in_range("--h-mm", o.h_mm, 1e-3, 100, "mm");
+  require_in_range("--radius-mm", o.radius_mm, 1, 1000, "mm");
+  d.h = mm_to_m(o.h_mm);
+  d.R = mm_to_m(o.radius_mm);
+  if (o.aspect != 0) {
+    require_in_range("--aspect", o.aspect, 1, 100);
+    d.b = o.aspect * d.h;
+  } else if (o.b_mm != 0) {
+    require_in_range("--b-mm", o.b_mm, 1e-3, 1000, "mm");
+    d.b = mm_to_m(o.b_mm);
+  }
+  d.knee = knee_joint_from_string(o.knee);
+  d.offsets = offsets_from_string(o.offsets);
+  d.torsion = torsion_from_string(o.torsion);
+  d.self_weight = o.self_weight;
+  d.validate();
+  return d;
+}
+
+ShootingOptions shooting_options(const RingCliOptions& o) {
+  ShootingOptions s;
+  s.nodes = o.nodes;
+  s.steps_per_segment = o.steps;
+  s.tolerance = o.tolerance;
+  s.max_iterations = o.max_iterations;
+  s.jacobian = o.jacobian == "fd" ? JacobianKind::FiniteDifference : JacobianKind::Variational;
+  std::string error;
+  if (!s.IsValid(&error)) throw InvalidInput(error);
+  return s;
+}
+
+Formulation formulation(const RingCliOptions& o) { return formulation_from_string(o.formulation); }
+
+}  // namespace kneering::cli

@@ -1,0 +1,82 @@
+#pragma once
+// Pieces every kneering-cli subcommand shares: output tables, angle ranges,
+// the ring and solver options, and the command registry.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <iosfwd>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "kneering/ring.hpp"
+
+namespace kneering::cli {
+
+// Exit codes (docs/CLI.md).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;       // unexpected error, I/O failure
+inline constexpr int kExitBadInput = 2;      // bad option or value, bad file
+inline constexpr int kExitNotConverged = 3;  // a solve did not converge
+
+// A registered subcommand: its CLI11 node and what runs when it was chosen.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+enum class Format { Csv, Json };
+// Adds --format csv|json (default csv).
+void add_format_option(CLI::App* app, Format& format);
+
+// Rows of cells (numbers, strings, booleans) under named columns, plus a summary.
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<nlohmann::json>> rows;
+  nlohmann::ordered_json summary = nlohmann::ordered_json::object();
+};
+// CSV: header, rows (%.10g), then "# key=value" per summary entry.
+// JSON: {"columns": [...], "rows": [{col: value, ...}, ...], "summary": {...}}.
+void write_table(const Table& table, Format format, std::ostream& out);
+
+// Parses "A:B:STEP" (B included when on the grid) or a single number, in deg,
+// each value within [lo, hi]. Throws InvalidInput naming the flag and value.
+std::vector<double> parse_range_deg(const std::string& text, const std::string& flag,
+                                    double lo = 0.0, double hi = 150.0);
+
+// Ring, knee and solver options shared by ring, dynamics --ring, sensor, study,
+// render and figures.
+struct RingCliOptions {
+  std::string material = "steel";
+  double youngs_gpa = 0, poisson = 0, density = 0;  // --material custom
+  double aspect = 0;                                // b/h; 0 = not given
+  double b_mm = 0;                                  // 0 = not given
+  double h_mm = 0.635;
+  double radius_mm = 76.2;
+  std::string knee = "pin";
+  std::string offsets = "paper";
+  std::string torsion = "saint-venant";
+  std::string formulation = "quaternion";
+  bool self_weight = false;
+  int nodes = ShootingOptions{}.nodes;
+  int steps = ShootingOptions{}.steps_per_segment;
+  double tolerance = ShootingOptions{}.tolerance;
+  int max_iterations = ShootingOptions{}.max_iterations;
+  std::string jacobian = "variational";
+};
+void add_ring_options(CLI::App* app, RingCliOptions& o);
+// Builds and validates (throws InvalidInput naming the flag).
+RingDesign ring_design(const RingCliOptions& o);
+ShootingOptions shooting_options(const RingCliOptions& o);
+Formulation formulation(const RingCliOptions& o);
+
+// Commands, one file each (cmd_<name>.cpp).
+Command register_knee(CLI::App& app);
+Command register_dynamics(CLI::App& app);
+Command register_ring(CLI::App& app);
+Command register_study(CLI::App& app);
+Command register_sensor(CLI::App& app);
+Command register_rod(CLI::App& app);
+Command register_render(CLI::App& app);
+Command register_figures(CLI::App& app);
+
+}  // namespace kneering::cli

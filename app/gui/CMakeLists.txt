@@ -1,0 +1,1 @@
+# kneering GUI executable (owned by the GUI work)

@@ -1,0 +1,1 @@
+# Google Benchmark programs (performance targets are checked here, never in tests).

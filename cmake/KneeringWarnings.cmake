@@ -1,0 +1,12 @@
+# kneering_warnings(target): the project's warning set, for our own code only.
+function(kneering_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+endfunction()
+
+# kneering_sanitize(target): ASan + UBSan when KNEERING_SANITIZE is on.
+function(kneering_sanitize target)
+  if(KNEERING_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()

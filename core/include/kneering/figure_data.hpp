@@ -1,0 +1,36 @@
+#pragma once
+// The data of one figure of the paper (MODEL.md §7), independent of how it is
+// drawn: the CLI prints it, the headless renderer and the GUI plot it.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace kneering {
+
+struct Series {
+  std::string name;            // legend entry, e.g. "Model 3"
+  std::vector<double> x, y;    // same length
+  bool dashed = false;         // e.g. "without ring", the undeformed ring
+  bool markers = false;        // points instead of a line
+};
+
+struct Panel {
+  std::string title;           // may be empty for a single-panel figure
+  std::string x_label;         // with unit, e.g. "theta (deg)"
+  std::string y_label;         // with unit, e.g. "contact position (mm)"
+  std::vector<Series> series;
+  bool equal_axes = false;     // shapes (Fig. 7)
+};
+
+struct FigureData {
+  std::string id;              // "fig3", "fig4a", ..., "fig10"
+  std::string title;
+  std::vector<Panel> panels;
+  std::vector<std::string> notes;  // e.g. "mean v_roll/v_slide = 1.68"
+};
+
+// Long-format CSV: panel,series,x,y with a header line and the notes as
+// trailing "# ..." comment lines.
+void write_csv(const FigureData& fig, std::ostream& out);
+
+}  // namespace kneering

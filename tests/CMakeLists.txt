@@ -1,0 +1,29 @@
+# One GoogleTest executable per area, registered with ctest via gtest_discover_tests.
+include(GoogleTest)
+
+# kneering_add_gtest(name SOURCES a.cpp b.cpp LIBS lib... [LABELS l...] [XVFB])
+function(kneering_add_gtest name)
+  cmake_parse_arguments(T "XVFB" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    KNEERING_CLI="$<$<TARGET_EXISTS:kneering-cli>:$<TARGET_FILE:kneering-cli>>"
+    KNEERING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    KNEERING_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
+  kneering_warnings(${name})
+  kneering_sanitize(${name})
+  if(T_XVFB)
+    set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "xvfb-run;-a;-s;-screen 0 1280x1024x24")
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+if(KNEERING_BUILD_APPS)
+  add_subdirectory(cli)
+  add_subdirectory(render)
+  if(KNEERING_BUILD_GUI)
+    add_subdirectory(gui)
+  endif()
+endif()

@@ -1,0 +1,1 @@
+# kneering_scene (owned by the rendering work)

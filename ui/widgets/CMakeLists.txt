@@ -1,0 +1,1 @@
+# kneering_widgets (owned by the GUI work)
