@@ -1,0 +1,67 @@
+#pragma once
+// The 3D scene of the ring on the knee (docs/RENDERING.md), built with VTK and
+// no Qt, shared by the headless renderer (kneering-cli render) and the GUI.
+// No VTK header is included here: VTK types are forward-declared.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "kneering/knee_kinematics.hpp"
+#include "kneering/ring.hpp"
+
+class vtkRenderer;
+
+namespace kneering::scene {
+
+enum class ColorField { None, Twist, Bending, Stress };  // rho_1 | rho_2, rho_3 | E (h/2)|rho_2-k_2|, ...
+enum class CameraPreset { Iso, Front, Side, Top };
+// "none" | "twist" | "bending" | "stress"; "iso" | "front" | "side" | "top".
+// Throw InvalidInput listing the allowed names.
+ColorField color_field_from_string(const std::string& s);
+CameraPreset camera_from_string(const std::string& s);
+
+struct SceneOptions {
+  ColorField color = ColorField::None;
+  double thickness_exaggeration = 1.0;  // scales h (and b) of the drawn strip, >= 1
+  bool show_ghost = true;               // undeformed ring, faint
+  bool show_knee = true;                // condyle, plateau, contact, frames
+  bool show_overlay = true;             // text: theta, material, b/h, model, X_e, M_t, status
+};
+
+// Everything the scene draws, as the solver and the knee model return it.
+struct SceneInput {
+  RingDesign design;
+  RingSolution ring;                             // converged (or last good) solution
+  KneeModel knee_model = KneeModel::RollingSliding;  // drawn condyle: circles (1) or ellipse (2, 3); pin
+  double theta = 0;                              // rad
+  std::string status;                            // solver status line for the overlay
+};
+
+// A point picked on the ring: the nearest centreline station.
+struct RingPick {
+  double s = 0;      // arc length, m
+  RodSample sample;  // position, frame, curvature, n(s), m(s)
+};
+
+class Scene {
+ public:
+  Scene();
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  // Rebuilds the actors from input. Cheap enough to call per frame.
+  void update(const SceneInput& input, const SceneOptions& options);
+  // Places the camera at a preset view of the whole scene.
+  void set_camera(CameraPreset preset);
+  // The renderer holding every actor; add it to any vtkRenderWindow.
+  vtkRenderer* renderer();
+  // Picks the ring at display coordinates (pixels, origin bottom-left) after a render.
+  std::optional<RingPick> pick(int x, int y);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kneering::scene
