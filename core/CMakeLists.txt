@@ -6,15 +6,27 @@ set(KNEE_SOURCES
   src/params.cpp
   src/names.cpp
   src/knee_kinematics.cpp
+  src/model3_fits.cpp
+  src/condyle_geometry.cpp
+  src/quadrature.cpp
   src/knee_dynamics.cpp
 )
 set(ROD_SOURCES
   src/shooting_options.cpp
+  src/section.cpp
+  src/rod_geometry.cpp
+  src/rod_formulations.cpp
+  src/rod_problem.cpp
+  src/rod_solver.cpp
   src/ring.cpp
 )
 set(STUDY_SOURCES
   src/figure_data.cpp
   src/study.cpp
+  src/study_knee_figures.cpp
+  src/study_ring_figures.cpp
+  src/study_fig10.cpp
+  src/sensor.cpp
 )
 
 add_library(kneering_core STATIC ${KNEE_SOURCES} ${ROD_SOURCES} ${STUDY_SOURCES})

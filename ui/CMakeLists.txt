@@ -1,5 +1,6 @@
 # ui/scene: the VTK scene and charts (no Qt), shared by the headless renderer
 # and the GUI. ui/widgets: the Qt 6 widgets (see app/gui).
+add_subdirectory(state)
 add_subdirectory(scene)
 if(KNEERING_BUILD_GUI)
   add_subdirectory(widgets)

@@ -13,8 +13,12 @@ add_executable(kneering-cli
   cmd_rod.cpp
   cmd_render.cpp
   cmd_figures.cpp
+  headless_render.cpp
+  osmesa_context.cpp
+  osmesa_routing.cpp
 )
 target_compile_definitions(kneering-cli PRIVATE KNEERING_VERSION="${PROJECT_VERSION}")
-target_link_libraries(kneering-cli PRIVATE ${OSMESA_LIBRARY} kneering::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(kneering-cli PRIVATE ${OSMESA_LIBRARY} kneering::core kneering::scene CLI11::CLI11 nlohmann_json::nlohmann_json)
+vtk_module_autoinit(TARGETS kneering-cli MODULES ${VTK_LIBRARIES})
 set_target_properties(kneering-cli PROPERTIES ENABLE_EXPORTS ON)
 kneering_warnings(kneering-cli)

@@ -26,7 +26,10 @@ Material material_by_name(std::string_view name) {
 
 void Material::validate() const {
   require_in_range("E", E * 1e-9, 1e-6, 1e4, "GPa");
-  if (!(nu > -1.0 && nu < 0.5)) require_in_range("nu", nu, -0.999, 0.499);
+  // Open interval: a stable isotropic material has positive shear and bulk
+  // moduli, i.e. -1 < nu < 1/2 (the negated test also refuses NaN).
+  if (!(nu > -1.0 && nu < 0.5))
+    throw InvalidInput("nu = " + format_number(nu) + " is out of range (-1, 0.5)");
   require_in_range("density", density, 0, 1e5, "kg/m^3");
 }
 
@@ -34,9 +37,11 @@ void KneeGeometry::validate() const {
   require_in_range("r1", m_to_mm(r1), 1, 100, "mm");
   require_in_range("r2", m_to_mm(r2), 1, 100, "mm");
   require_in_range("r_maj", m_to_mm(a), 1, 100, "mm");
+  // r_min <= r_maj: the major axis runs anterior-posterior (MODEL.md §3).
   require_in_range("r_min", m_to_mm(b_e), 1, m_to_mm(a), "mm");
   require_in_range("x0", m_to_mm(x0), 0, 100, "mm");
-  require_in_range("theta_t", rad_to_deg(theta_t), kThetaMinDeg, kThetaMaxDeg, "deg");
+  if (!(theta_t >= deg_to_rad(kThetaMinDeg) && theta_t <= deg_to_rad(kThetaMaxDeg)))  // in rad, as validate_theta
+    require_in_range("theta_t", rad_to_deg(theta_t), kThetaMinDeg, kThetaMaxDeg, "deg");
 }
 
 void LegBody::validate() const {

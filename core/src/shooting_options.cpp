@@ -14,6 +14,10 @@ bool check(bool ok, const std::string& name, double value, const std::string& ra
 }  // namespace
 
 bool ShootingOptions::IsValid(std::string* error) const {
+  if (integrator != Integrator::RK4 && integrator != Integrator::Extrapolation8) {
+    if (error) *error = "solver option integrator: only rk4 and extrapolation8 are offered (adaptive rk45 is not)";
+    return false;
+  }
   return check(nodes >= 2 && nodes <= 200, "nodes", nodes, "[2, 200]", error) &&
          check(steps_per_segment >= 1 && steps_per_segment <= 10000, "steps_per_segment",
                steps_per_segment, "[1, 10000]", error) &&

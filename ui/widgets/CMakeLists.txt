@@ -1,1 +1,34 @@
-# kneering_widgets (owned by the GUI work)
+# kneering_widgets (owned by the GUI work): the Qt 6 widgets of the desktop
+# application. VTK is hosted in QOpenGLWidget ourselves (PLATFORM.md: Debian's
+# VTK Qt module is Qt 5 and must not be linked).
+set(CMAKE_AUTOMOC ON)
+set(KNEERING_WIDGETS_HEADERS
+  include/kneering/widgets/vtk_gl_widget.hpp
+  include/kneering/widgets/ring_view.hpp
+  include/kneering/widgets/plots_view.hpp
+  include/kneering/widgets/controls_panel.hpp
+  include/kneering/widgets/readouts_panel.hpp
+  include/kneering/widgets/solve_worker.hpp
+  include/kneering/widgets/sweep_runner.hpp
+  include/kneering/widgets/session_io.hpp
+  include/kneering/widgets/main_window.hpp
+)
+add_library(kneering_widgets STATIC
+  ${KNEERING_WIDGETS_HEADERS}
+  src/vtk_gl_widget.cpp
+  src/ring_view.cpp
+  src/plots_view.cpp
+  src/controls_panel.cpp
+  src/readouts_panel.cpp
+  src/solve_worker.cpp
+  src/sweep_runner.cpp
+  src/session_io.cpp
+  src/main_window.cpp
+  src/main_window_menus.cpp
+)
+add_library(kneering::widgets ALIAS kneering_widgets)
+target_include_directories(kneering_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(kneering_widgets
+  PUBLIC kneering::state kneering::scene Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PRIVATE Qt6::Concurrent)
+kneering_warnings(kneering_widgets)

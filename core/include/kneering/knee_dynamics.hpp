@@ -25,7 +25,10 @@ struct KneeForces {
   double tau_a = 0;                   // N m
 };
 
-// Solves (6a-c) for f_n, f_theta, tau_a. Throws InvalidInput for bad inputs.
+// Solves (6a-c) for f_n, f_theta, tau_a: the loads the tissues (f_n, f_theta
+// along e_r, e_theta) and the net joint torque tau_a (about k) apply to the calf.
+// Pin: r = r0; Bio: r = r0 + h of (8). Throws InvalidInput for theta outside
+// [0, 150] deg, invalid geometry or body, or non-finite ring loads.
 KneeForces inverse_dynamics(KneeJoint joint, double theta, const KneeGeometry& g,
                             const LegBody& body, const CalfLoads& ring = {});
 

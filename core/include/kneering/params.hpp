@@ -16,7 +16,8 @@ struct Material {
   double density = 7850.0;  // kg/m^3
 
   double G() const { return E / (2.0 * (1.0 + nu)); }  // shear modulus, Pa
-  // Throws InvalidInput unless 0 < E <= 1e13 Pa, -1 < nu < 0.5, 0 <= density <= 1e5.
+  // Throws InvalidInput (naming the value and the range) unless
+  // 1e-6 <= E <= 1e4 GPa, -1 < nu < 0.5 and 0 <= density <= 1e5 kg/m^3, all finite.
   void validate() const;
 };
 
@@ -34,8 +35,8 @@ struct KneeGeometry {
   double x0 = 0.027;               // initial contact position from the IPTC, m
   double theta_t = deg_to_rad(20); // Model 1: r2 below theta_t, r1 above, rad
 
-  // Throws InvalidInput for non-positive radii or semi-axes, b_e > a, x0 outside
-  // (0, 0.1] m, theta_t outside [0, 150] deg.
+  // Throws InvalidInput (naming the value and the range) unless r1, r2, a are in
+  // [1, 100] mm, b_e in [1 mm, a], x0 in [0, 100] mm, theta_t in [0, 150] deg.
   void validate() const;
 };
 
@@ -46,8 +47,8 @@ struct LegBody {
   double g = 9.81;      // m/s^2
   double omega = 1.57;  // flexion rate theta-dot, rad/s (theta-ddot = 0)
 
-  // Throws InvalidInput unless 0 < m <= 100 kg, 0 < r0 <= 2 m, 0 <= g <= 100,
-  // |omega| <= 100 rad/s.
+  // Throws InvalidInput (naming the value and the range) unless m is in
+  // [1e-3, 100] kg, r0 in [1e-3, 2] m, g in [0, 100] m/s^2, omega in [-100, 100] rad/s.
   void validate() const;
 };
 

@@ -9,19 +9,17 @@
 
 #include "kneering/knee_dynamics.hpp"
 #include "kneering/params.hpp"
+#include "kneering/rod_problem.hpp"  // Formulation
+#include "kneering/section.hpp"      // Torsion
 #include "kneering/shooting_options.hpp"
 
 namespace kneering {
 
 enum class Offsets { Paper, Kinematic, None };   // (9) | h e_r + s_slide e_theta | zero
-enum class Torsion { SaintVenant, Polar };       // J of the rectangle | I22 + I33
-enum class Formulation { Paper, Quaternion };    // 13 variables (13-18) | p, q, n, m global
 Offsets offsets_from_string(std::string_view s);        // "paper" | "kinematic" | "none"
 Torsion torsion_from_string(std::string_view s);        // "saint-venant" | "polar"
-Formulation formulation_from_string(std::string_view s); // "paper" | "quaternion"
 std::string_view to_string(Offsets o);
 std::string_view to_string(Torsion t);
-std::string_view to_string(Formulation f);
 
 struct RingDesign {
   Material material;               // default steel
@@ -60,6 +58,7 @@ struct RingSolution {
   ShootingSummary summary;
   std::vector<RodSample> shape;        // s = 0 .. L, at least 65 stations
   Eigen::VectorXd unknowns;            // the shooting unknowns, for warm starts
+  std::shared_ptr<const ShootingJacobian> jacobian;  // the solver's Jacobian, for warm starts
 };
 
 // Progress of a sweep: (done, total); return false to cancel.

@@ -6,12 +6,18 @@
 namespace kneering {
 
 enum class JacobianKind { FiniteDifference, Variational };
-enum class Integrator { RK4, RK45 };  // fixed-step classical RK4 | adaptive Dormand-Prince (if offered)
+// Fixed-step integrators of the shooting segments (docs/SOLVER.md):
+// RK4 = classical Runge-Kutta (order 4, 4 evaluations per step);
+// RK45 = adaptive Dormand-Prince: NOT offered (adaptive steps make C(x)
+// non-smooth for Newton; IsValid rejects it);
+// Extrapolation8 = Gragg-Bulirsch-Stoer with the fixed sequence 2, 4, 6, 8
+// (order 8, 21 evaluations per step).
+enum class Integrator { RK4, RK45, Extrapolation8 };
 
 struct ShootingOptions {
   int nodes = 8;                 // m shooting nodes (m-1 segments), >= 2
-  Integrator integrator = Integrator::RK4;
-  int steps_per_segment = 16;    // fixed RK4 steps on each segment, >= 1
+  Integrator integrator = Integrator::Extrapolation8;
+  int steps_per_segment = 2;     // fixed integrator steps on each segment, >= 1
   double tolerance = 1e-10;      // stop when ||C||_inf < tolerance (normalized units, MODEL.md §5)
   int max_iterations = 50;       // Newton iterations per solve (per load step)
   double alpha = 1.0;            // Newton step coefficient of (A.4), 0 < alpha <= 1

@@ -3,6 +3,7 @@
 // labelled axes (units), legend and title. Shared by `kneering-cli figures`
 // and the GUI plots. No VTK header here.
 #include <optional>
+#include <vector>
 
 #include "kneering/figure_data.hpp"
 
@@ -17,5 +18,15 @@ struct ChartStyle {
 
 // Replaces the content of `scene` with the panels of fig laid out in a grid.
 void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyle& style = {});
+
+// Where each panel was drawn in the last render, in pixels with the origin at
+// the bottom-left: the plot area inside the axes and the legend box.
+struct PanelLayout {
+  double plot[4] = {0, 0, 0, 0};    // x0, y0, x1, y1
+  double legend[4] = {0, 0, 0, 0};  // x0, y0, x1, y1; all zero without a legend
+};
+// One entry per panel of the figure last built on scene, in panel order
+// (empty before the first render).
+std::vector<PanelLayout> figure_layout(vtkContextScene* scene);
 
 }  // namespace kneering::scene

@@ -22,10 +22,12 @@ CameraPreset camera_from_string(const std::string& s);
 
 struct SceneOptions {
   ColorField color = ColorField::None;
-  double thickness_exaggeration = 1.0;  // scales h (and b) of the drawn strip, >= 1
+  double thickness_exaggeration = 1.0;  // scales h of the drawn strip (b is drawn true), >= 1
   bool show_ghost = true;               // undeformed ring, faint
   bool show_knee = true;                // condyle, plateau, contact, frames
   bool show_overlay = true;             // text: theta, material, b/h, model, X_e, M_t, status
+  bool show_axes = true;                // thigh-frame axes and the 50 mm scale bar
+  double font_scale = 1.0;              // text size; 1 = readable on a 1600 x 1000 image
 };
 
 // Everything the scene draws, as the solver and the knee model return it.

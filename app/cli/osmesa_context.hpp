@@ -1,0 +1,40 @@
+#pragma once
+// An OSMesa context with a VTK render window on it, for headless PNG output
+// (docs/RENDERING.md). Only in kneering-cli (see osmesa_routing.cpp).
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkGenericOpenGLRenderWindow;
+struct osmesa_context;
+
+namespace kneering::cli {
+
+class OffscreenWindow {
+ public:
+  // Creates an RGBA / depth 24 / stencil 8 core-profile 3.2 context of the
+  // given size and makes it current. Throws std::runtime_error on failure.
+  OffscreenWindow(int width, int height);
+  ~OffscreenWindow();
+  OffscreenWindow(const OffscreenWindow&) = delete;
+  OffscreenWindow& operator=(const OffscreenWindow&) = delete;
+
+  vtkGenericOpenGLRenderWindow* window() { return window_; }
+  // Renders the window `passes` times and returns the image as PNG bytes.
+  std::vector<unsigned char> render_png(int passes = 1);
+
+ private:
+  osmesa_context* ctx_ = nullptr;
+  std::vector<unsigned char> buffer_;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+};
+
+// Writes bytes to path atomically: to a temporary name in the same directory,
+// then rename. Throws InvalidInput naming the path if it cannot be written.
+void write_file_atomically(const std::string& path, const std::vector<unsigned char>& bytes,
+                           const std::string& flag);
+// Throws InvalidInput naming flag unless path's directory exists and is writable.
+void check_writable(const std::string& path, const std::string& flag);
+
+}  // namespace kneering::cli

@@ -1,0 +1,170 @@
+#include "chart_panel.hpp"
+
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkChartLegend.h>
+#include <vtkContext2D.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotPoints.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace kneering::scene::detail {
+
+vtkStandardNewMacro(PanelChart);
+vtkStandardNewMacro(FigureFrame);
+
+namespace {
+
+// Tableau 10 plus two, distinct at a glance.
+constexpr unsigned char kPalette[12][3] = {
+    {31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {255, 127, 14}, {148, 103, 189}, {140, 86, 75},
+    {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}, {0, 0, 0}, {255, 187, 120}};
+
+void style_text(vtkTextProperty* p, double size) {
+  p->SetFontFamilyToArial();
+  p->SetFontSize(static_cast<int>(std::lround(size)));
+  p->SetColor(0.1, 0.1, 0.1);
+  p->SetBold(false);
+  p->SetItalic(false);
+}
+
+vtkSmartPointer<vtkTable> series_table(const Series& s) {
+  auto x = vtkSmartPointer<vtkDoubleArray>::New();
+  x->SetName("x");
+  auto y = vtkSmartPointer<vtkDoubleArray>::New();
+  y->SetName(s.name.empty() ? "y" : s.name.c_str());
+  const size_t n = std::min(s.x.size(), s.y.size());
+  for (size_t i = 0; i < n; ++i) {
+    x->InsertNextValue(s.x[i]);
+    y->InsertNextValue(s.y[i]);
+  }
+  auto t = vtkSmartPointer<vtkTable>::New();
+  t->AddColumn(x);
+  t->AddColumn(y);
+  return t;
+}
+
+}  // namespace
+
+void PanelChart::SetEqualAxes(bool on, const double b[4]) {
+  equal_ = on;
+  std::copy(b, b + 4, bounds_);
+}
+
+bool PanelChart::Paint(vtkContext2D* painter) {
+  const double w = this->Point2[0] - this->Point1[0], h = this->Point2[1] - this->Point1[1];
+  if (equal_ && w > 10 && h > 10) {
+    double x0 = bounds_[0], x1 = bounds_[1], y0 = bounds_[2], y1 = bounds_[3];
+    const double s = std::max((x1 - x0) / w, (y1 - y0) / h);  // data units per pixel
+    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+    x0 = cx - 0.5 * s * w, x1 = cx + 0.5 * s * w;
+    y0 = cy - 0.5 * s * h, y1 = cy + 0.5 * s * h;
+    GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+    GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+    GetAxis(vtkAxis::BOTTOM)->SetRange(x0, x1);
+    GetAxis(vtkAxis::LEFT)->SetRange(y0, y1);
+  }
+  const bool ok = vtkChartXY::Paint(painter);
+  layout.plot[0] = this->Point1[0], layout.plot[1] = this->Point1[1];
+  layout.plot[2] = this->Point2[0], layout.plot[3] = this->Point2[1];
+  if (GetShowLegend()) {
+    const vtkRectf r = GetLegend()->GetBoundingRect(painter);
+    layout.legend[0] = r.GetX(), layout.legend[1] = r.GetY();
+    layout.legend[2] = r.GetX() + r.GetWidth(), layout.legend[3] = r.GetY() + r.GetHeight();
+  }
+  painted = true;
+  return ok;
+}
+
+bool FigureFrame::Paint(vtkContext2D* painter) {
+  vtkContextScene* scene = GetScene();
+  if (!scene) return false;
+  const float w = static_cast<float>(scene->GetSceneWidth()), h = static_cast<float>(scene->GetSceneHeight());
+  vtkTextProperty* tp = painter->GetTextProp();
+  style_text(tp, title_size);
+  tp->SetBold(true);
+  tp->SetJustificationToCentered();
+  tp->SetVerticalJustificationToTop();
+  painter->DrawString(0.5f * w, h - 0.6f * static_cast<float>(title_size), title.c_str());
+  style_text(tp, note_size);
+  tp->SetJustificationToLeft();
+  tp->SetVerticalJustificationToBottom();
+  const float line = 1.5f * static_cast<float>(note_size);
+  for (size_t i = 0; i < notes.size(); ++i)
+    painter->DrawString(1.2f * static_cast<float>(note_size),
+                        0.5f * line + line * static_cast<float>(notes.size() - 1 - i), notes[i].c_str());
+  return true;
+}
+
+void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) {
+  const double fs = style.font_scale;
+  chart->SetTitle(panel.title);
+  style_text(chart->GetTitleProperties(), 18 * fs);
+  chart->GetTitleProperties()->SetBold(true);
+  const std::pair<int, const std::string*> axes[2] = {{vtkAxis::BOTTOM, &panel.x_label},
+                                                      {vtkAxis::LEFT, &panel.y_label}};
+  for (const auto& [id, label] : axes) {
+    vtkAxis* ax = chart->GetAxis(id);
+    ax->SetTitle(*label);
+    style_text(ax->GetTitleProperties(), 17 * fs);
+    style_text(ax->GetLabelProperties(), 15 * fs);
+    ax->GetGridPen()->SetColor(225, 225, 225);
+    ax->GetPen()->SetColor(60, 60, 60);
+  }
+  chart->GetAxis(vtkAxis::LEFT)->GetTitleProperties()->SetOrientation(90);
+
+  double b[4] = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                 std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  int k = 0;
+  for (const Series& s : panel.series) {
+    const auto* c = kPalette[k++ % 12];
+    auto table = series_table(s);
+    vtkPlot* plot = chart->AddPlot(s.markers ? vtkChart::POINTS : vtkChart::LINE);
+    plot->SetInputData(table, 0, 1);
+    plot->SetLabel(s.name);
+    plot->SetColor(c[0], c[1], c[2], 255);
+    plot->SetWidth(static_cast<float>(2.5 * fs));
+    if (s.dashed) plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    if (s.markers)
+      if (auto* pts = vtkPlotPoints::SafeDownCast(plot)) pts->SetMarkerSize(static_cast<float>(8 * fs));
+    for (size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      b[0] = std::min(b[0], s.x[i]), b[1] = std::max(b[1], s.x[i]);
+      b[2] = std::min(b[2], s.y[i]), b[3] = std::max(b[3], s.y[i]);
+    }
+  }
+  if (style.marker_x && b[2] <= b[3]) {  // vertical line at the current theta
+    Series m{"", {*style.marker_x, *style.marker_x}, {b[2], b[3]}, false, false};
+    if (m.y[0] == m.y[1]) m.y[0] -= 1, m.y[1] += 1;
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(series_table(m), 0, 1);
+    line->SetColor(90, 90, 90, 255);
+    line->SetWidth(static_cast<float>(1.5 * fs));
+    line->GetPen()->SetLineType(vtkPen::DASH_DOT_LINE);
+    line->SetLegendVisibility(false);
+  }
+  if (panel.equal_axes && b[0] <= b[1] && b[2] <= b[3]) {
+    const double pad = 0.06 * std::max(b[1] - b[0], b[3] - b[2]) + 1e-12;
+    const double pb[4] = {b[0] - pad, b[1] + pad, b[2] - pad, b[3] + pad};
+    chart->SetEqualAxes(true, pb);
+  }
+  chart->SetShowLegend(!panel.series.empty());
+  vtkChartLegend* legend = chart->GetLegend();
+  legend->SetInline(false);
+  legend->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  legend->SetVerticalAlignment(vtkChartLegend::TOP);
+  legend->SetLabelSize(static_cast<int>(std::lround(15 * fs)));
+  style_text(legend->GetLabelProperties(), 15 * fs);
+  legend->GetBrush()->SetColor(255, 255, 255, 230);
+}
+
+}  // namespace kneering::scene::detail

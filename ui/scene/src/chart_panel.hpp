@@ -1,0 +1,54 @@
+#pragma once
+// One panel of a figure as a vtkChartXY (private to charts.cpp).
+#include <vtkChartXY.h>
+#include <vtkContextItem.h>
+
+#include <string>
+#include <vector>
+
+#include "kneering/figure_data.hpp"
+#include "kneering/scene/charts.hpp"
+
+namespace kneering::scene::detail {
+
+// vtkChartXY that can keep one data unit the same length on both axes
+// (Panel::equal_axes): before each paint it widens the shorter range using
+// the plot area of the previous layout, so the first frame may be off and a
+// second render is exact.
+class PanelChart : public vtkChartXY {
+ public:
+  static PanelChart* New();
+  vtkTypeMacro(PanelChart, vtkChartXY)
+  bool Paint(vtkContext2D* painter) override;
+  void SetEqualAxes(bool on, const double data_bounds[4]);
+  int panel_index = 0;
+  bool painted = false;
+  PanelLayout layout;  // of the last paint
+
+ protected:
+  PanelChart() = default;
+
+ private:
+  bool equal_ = false;
+  double bounds_[4] = {0, 1, 0, 1};  // xmin, xmax, ymin, ymax of the data, padded
+};
+
+// The figure title above the grid and the notes below it.
+class FigureFrame : public vtkContextItem {
+ public:
+  static FigureFrame* New();
+  vtkTypeMacro(FigureFrame, vtkContextItem)
+  bool Paint(vtkContext2D* painter) override;
+  std::string title;
+  std::vector<std::string> notes;
+  int title_size = 22, note_size = 15;
+
+ protected:
+  FigureFrame() = default;
+};
+
+// Fills chart with the series of panel: line plots (dashed or markers as
+// asked), axis titles with units, legend outside the plot on the right.
+void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style);
+
+}  // namespace kneering::scene::detail

@@ -1,0 +1,62 @@
+// build_figure: the panels of a FigureData in a grid of vtkChartXY
+// (vtkChartMatrix), with the figure title above and the notes below.
+#include "kneering/scene/charts.hpp"
+
+#include <vtkChartMatrix.h>
+#include <vtkContextScene.h>
+#include <vtkVector.h>
+
+#include <cmath>
+
+#include "chart_panel.hpp"
+
+namespace kneering::scene {
+
+void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyle& style) {
+  scene->ClearItems();
+  const int n = std::max<int>(1, static_cast<int>(fig.panels.size()));
+  const int cols = n <= 3 ? n : 2;  // 1, 2, 3 side by side; more in two columns
+  const int rows = (n + cols - 1) / cols;
+  const double fs = style.font_scale;
+
+  auto frame = vtkSmartPointer<detail::FigureFrame>::New();
+  frame->title = fig.title.empty() ? fig.id : fig.title;
+  frame->notes = fig.notes;
+  frame->title_size = static_cast<int>(std::lround(22 * fs));
+  frame->note_size = static_cast<int>(std::lround(15 * fs));
+
+  auto matrix = vtkSmartPointer<vtkChartMatrix>::New();
+  matrix->SetSize(vtkVector2i(cols, rows));
+  const int top = static_cast<int>(std::lround(2.2 * frame->title_size));
+  const int bottom = static_cast<int>(std::lround((0.6 + 1.5 * static_cast<double>(fig.notes.size())) * frame->note_size));
+  matrix->SetBorders(static_cast<int>(10 * fs), bottom, static_cast<int>(10 * fs), top);
+  matrix->SetGutter(vtkVector2f(static_cast<float>(30 * fs), static_cast<float>(30 * fs)));
+  for (int i = 0; i < static_cast<int>(fig.panels.size()); ++i) {
+    auto chart = vtkSmartPointer<detail::PanelChart>::New();
+    detail::fill_chart(chart, fig.panels[static_cast<size_t>(i)], style);
+    chart->panel_index = i;
+    matrix->SetChart(vtkVector2i(i % cols, rows - 1 - i / cols), chart);  // (0, 0) is bottom-left
+  }
+  scene->AddItem(matrix);
+  scene->AddItem(frame);
+}
+
+std::vector<PanelLayout> figure_layout(vtkContextScene* scene) {
+  std::vector<PanelLayout> out;
+  for (unsigned int k = 0; k < scene->GetNumberOfItems(); ++k) {
+    auto* matrix = vtkChartMatrix::SafeDownCast(scene->GetItem(k));
+    if (!matrix) continue;
+    const vtkVector2i size = matrix->GetSize();
+    for (int x = 0; x < size.GetX(); ++x)
+      for (int y = 0; y < size.GetY(); ++y) {
+        auto* chart = detail::PanelChart::SafeDownCast(matrix->GetChart(vtkVector2i(x, y)));
+        if (!chart || !chart->painted) continue;
+        const auto i = static_cast<size_t>(chart->panel_index);
+        if (out.size() <= i) out.resize(i + 1);
+        out[i] = chart->layout;
+      }
+  }
+  return out;
+}
+
+}  // namespace kneering::scene

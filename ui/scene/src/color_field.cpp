@@ -1,0 +1,61 @@
+#include "color_field.hpp"
+
+#include <vtkColorTransferFunction.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "kneering/errors.hpp"
+
+namespace kneering::scene::detail {
+
+FieldValues field_values(ColorField field, const RingDesign& d, const RingSolution& ring) {
+  FieldValues f;
+  const double k3 = 1.0 / d.R;  // initial curvature k = (0, 0, 1/R), MODEL.md §5
+  for (const RodSample& s : ring.shape) {
+    const Eigen::Vector3d& rho = s.curvature;
+    switch (field) {
+      case ColorField::Twist: f.values.push_back(rho.x()); break;
+      case ColorField::Bending: f.values.push_back(std::hypot(rho.y(), rho.z() - k3)); break;
+      case ColorField::Stress:
+        // Bending about i_y strains the faces at +-h/2, about i_z the edges at +-b/2.
+        f.values.push_back(1e-6 * d.material.E * (0.5 * d.h * std::abs(rho.y()) + 0.5 * d.b * std::abs(rho.z() - k3)));
+        break;
+      case ColorField::None: throw InvalidInput("colour field 'none' has no values");
+    }
+  }
+  double amax = 0, vmax = 0;
+  for (double v : f.values) {
+    amax = std::max(amax, std::abs(v));
+    vmax = std::max(vmax, v);
+  }
+  switch (field) {
+    case ColorField::Twist: f.title = "twist rate rho1 (1/m)"; break;
+    case ColorField::Bending: f.title = "bending |rho - k| (1/m)"; break;
+    case ColorField::Stress: f.title = "bending stress (MPa)"; break;
+    case ColorField::None: break;
+  }
+  f.diverging = field == ColorField::Twist;
+  const double span = std::max(f.diverging ? amax : vmax, 1e-12);
+  f.lo = f.diverging ? -span : 0.0;
+  f.hi = span;
+  return f;
+}
+
+vtkSmartPointer<vtkColorTransferFunction> field_colors(const FieldValues& f) {
+  auto c = vtkSmartPointer<vtkColorTransferFunction>::New();
+  const double span = f.hi - f.lo;
+  if (f.diverging) {  // Moreland's cool-warm end points
+    c->SetColorSpaceToDiverging();
+    c->AddRGBPoint(f.lo, 0.230, 0.299, 0.754);
+    c->AddRGBPoint(0.5 * (f.lo + f.hi), 0.865, 0.865, 0.865);
+    c->AddRGBPoint(f.hi, 0.706, 0.016, 0.150);
+  } else {  // samples of matplotlib's viridis
+    const double v[5][3] = {{0.267, 0.005, 0.329}, {0.229, 0.322, 0.546}, {0.128, 0.567, 0.551},
+                            {0.369, 0.789, 0.383}, {0.993, 0.906, 0.144}};
+    for (int i = 0; i < 5; ++i) c->AddRGBPoint(f.lo + span * i / 4.0, v[i][0], v[i][1], v[i][2]);
+  }
+  return c;
+}
+
+}  // namespace kneering::scene::detail

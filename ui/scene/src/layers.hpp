@@ -1,0 +1,36 @@
+#pragma once
+// The layers of the scene (private): each returns the props it adds.
+#include <vtkSmartPointer.h>
+
+#include <vector>
+
+#include "color_field.hpp"
+#include "kneering/scene/scene.hpp"
+
+class vtkActor;
+class vtkProp;
+
+namespace kneering::scene::detail {
+
+using Props = std::vector<vtkSmartPointer<vtkProp>>;
+
+// Placement of the knee's sagittal plane in the thigh frame: X = R (mm), the
+// middle of the ring's diameter (docs/RENDERING.md).
+double sagittal_plane_x_mm(const RingDesign& d);
+
+struct RingLayer {
+  vtkSmartPointer<vtkActor> strip;  // the deformed ring, for picking
+  Props props;
+};
+// Deformed strip (coloured by field if given), ghost, feet, prismatic slide, X_e.
+RingLayer build_ring(const SceneInput& in, const SceneOptions& opt, const FieldValues* field,
+                     double font_scale);
+// Condyle, plateau, contact C, IPTC, polar frame at C_i, femur and tibia axes.
+Props build_knee(const SceneInput& in, double font_scale);
+// Thigh-frame axes and a scale bar in mm.
+Props build_axes(const SceneInput& in, double font_scale);
+// Text overlay (theta, material, section, knee, X_e, M_t, status) and colour bar.
+Props build_overlay(const SceneInput& in, const SceneOptions& opt, const FieldValues* field,
+                    double font_scale);
+
+}  // namespace kneering::scene::detail

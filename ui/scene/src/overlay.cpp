@@ -1,0 +1,117 @@
+// Axes, scale bar, text overlay and colour bar.
+#include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkPolyData.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "kneering/units.hpp"
+#include "layers.hpp"
+#include "vtk_helpers.hpp"
+
+namespace kneering::scene::detail {
+
+namespace {
+
+constexpr Rgb kText{0.12, 0.12, 0.14};
+
+void style_text(vtkTextProperty* p, int size) {
+  p->SetFontFamilyToArial();
+  p->SetFontSize(size);
+  p->SetColor(kText.r, kText.g, kText.b);
+  p->SetShadow(false);
+}
+
+std::string knee_name(KneeModel m) {
+  switch (m) {
+    case KneeModel::Pin: return "pin joint";
+    case KneeModel::TwoCircles: return "Model 1 (two circles)";
+    case KneeModel::Rolling: return "Model 2 (rolling)";
+    case KneeModel::RollingSliding: return "Model 3 (rolling + sliding)";
+  }
+  return "?";
+}
+
+}  // namespace
+
+Props build_axes(const SceneInput& in, double font_scale) {
+  Props props;
+  const int font = static_cast<int>(std::lround(14 * font_scale));
+  const Rgb c[3] = {{0.80, 0.15, 0.15}, {0.15, 0.60, 0.20}, {0.15, 0.30, 0.80}};
+  const char* names[3] = {"X (flexion axis)", "Y (femur)", "Z (gravity)"};
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 tip = 22.0 * Vec3::Unit(i);
+    props.push_back(make_actor(make_arrow(Vec3::Zero(), tip, 5), c[i]));
+    props.push_back(make_label(names[i], tip, c[i], font));
+  }
+  // Scale bar: 50 mm along X below the flexion axis (+Z), ticks every 10 mm.
+  const double z = 0.55 * m_to_mm(in.design.R);
+  std::vector<std::vector<Vec3>> bar = {{Vec3(0, 0, z), Vec3(50, 0, z)}};
+  for (int k = 0; k <= 5; ++k) {
+    const double t = (k % 5 == 0) ? 3.0 : 1.8;
+    bar.push_back({Vec3(10.0 * k, 0, z - t), Vec3(10.0 * k, 0, z + t)});
+  }
+  props.push_back(make_actor(make_lines(bar), kText, 1.0, 2.5));
+  props.push_back(make_label("50 mm", Vec3(18, 0, z + 9), kText, font));
+  return props;
+}
+
+Props build_overlay(const SceneInput& in, const SceneOptions& opt, const FieldValues* field,
+                    double font_scale) {
+  Props props;
+  const RingDesign& d = in.design;
+  const RingSolution& r = in.ring;
+  char text[1024];
+  std::snprintf(text, sizeof text,
+                "theta = %.1f deg\n"
+                "material %s  (E %.4g GPa, nu %.3g)\n"
+                "b/h = %.3g  (b %.3g mm, h %.3g mm%s), R %.4g mm\n"
+                "knee drawn: %s; ring on the %s knee, offsets %s\n"
+                "X_e = %+.4f mm   Y_e = %+.3f mm   Z_e = %+.3f mm\n"
+                "M_t = %+.5g N mm   (M_t R / E I33 = %+.4g)\n"
+                "solver: %s",
+                rad_to_deg(in.theta), d.material.name.c_str(), d.material.E * 1e-9, d.material.nu, d.b / d.h,
+                m_to_mm(d.b), m_to_mm(d.h),
+                opt.thickness_exaggeration != 1.0 ? (", drawn x" + std::to_string(std::lround(opt.thickness_exaggeration))).c_str() : "",
+                m_to_mm(d.R), knee_name(in.knee_model).c_str(), d.knee == KneeJoint::Bio ? "bio (Model 3)" : "pin",
+                std::string(to_string(d.offsets)).c_str(), m_to_mm(r.Xe), m_to_mm(r.Ye), m_to_mm(r.Ze),
+                r.Mt * 1e3, r.Mt_norm,
+                in.status.empty() ? r.summary.BriefReport().c_str() : in.status.c_str());
+  auto t = vtkSmartPointer<vtkTextActor>::New();
+  t->SetInput(text);
+  style_text(t->GetTextProperty(), static_cast<int>(std::lround(17 * font_scale)));
+  t->GetTextProperty()->SetLineSpacing(1.15);
+  t->GetTextProperty()->SetVerticalJustificationToTop();
+  t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  t->SetPosition(0.012, 0.985);
+  props.push_back(t);
+
+  if (field) {
+    auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+    bar->SetLookupTable(field_colors(*field));
+    bar->SetTitle(field->title.c_str());
+    bar->SetNumberOfLabels(5);
+    bar->SetLabelFormat("%-#6.3g");
+    bar->UnconstrainedFontSizeOn();
+    bar->SetBarRatio(0.22);
+    style_text(bar->GetTitleTextProperty(), static_cast<int>(std::lround(16 * font_scale)));
+    style_text(bar->GetLabelTextProperty(), static_cast<int>(std::lround(15 * font_scale)));
+    bar->GetTitleTextProperty()->SetBold(false);
+    bar->GetLabelTextProperty()->SetItalic(false);
+    bar->GetTitleTextProperty()->SetItalic(false);
+    bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    bar->SetPosition(0.88, 0.12);
+    bar->SetWidth(0.11);
+    bar->SetHeight(0.6);
+    props.push_back(bar);
+  }
+  return props;
+}
+
+}  // namespace kneering::scene::detail

@@ -1,0 +1,125 @@
+// Scene: assembles the layers (layers.hpp) in one renderer, places the
+// camera, picks the ring (docs/RENDERING.md).
+#include "kneering/scene/scene.hpp"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellPicker.h>
+#include <vtkProp.h>
+#include <vtkRenderer.h>
+
+#include <cmath>
+#include <limits>
+
+#include "kneering/errors.hpp"
+#include "layers.hpp"
+#include "vtk_helpers.hpp"
+
+namespace kneering::scene {
+
+using detail::Vec3;
+
+struct Scene::Impl {
+  vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkActor> strip;
+  vtkSmartPointer<vtkCellPicker> picker = vtkSmartPointer<vtkCellPicker>::New();
+  std::vector<RodSample> shape;
+  bool camera_placed = false;
+};
+
+Scene::Scene() : impl_(std::make_unique<Impl>()) {
+  impl_->renderer->SetBackground(1.0, 1.0, 1.0);
+  impl_->renderer->SetUseDepthPeeling(false);
+  impl_->picker->SetTolerance(0.002);
+  impl_->picker->PickFromListOn();
+}
+
+Scene::~Scene() = default;
+
+vtkRenderer* Scene::renderer() { return impl_->renderer; }
+
+void Scene::update(const SceneInput& in, const SceneOptions& opt) {
+  if (!(opt.thickness_exaggeration >= 1.0 && opt.thickness_exaggeration <= 100.0))
+    throw InvalidInput("thickness exaggeration = " + format_number(opt.thickness_exaggeration) +
+                       " is out of range [1, 100]");
+  if (!(opt.font_scale > 0.1 && opt.font_scale <= 10.0))
+    throw InvalidInput("font scale = " + format_number(opt.font_scale) + " is out of range (0.1, 10]");
+  vtkRenderer* ren = impl_->renderer;
+  ren->RemoveAllViewProps();
+  impl_->picker->InitializePickList();
+
+  std::optional<detail::FieldValues> field;
+  if (opt.color != ColorField::None && !in.ring.shape.empty())
+    field = detail::field_values(opt.color, in.design, in.ring);
+  const detail::FieldValues* f = field ? &*field : nullptr;
+
+  auto add_all = [ren](const detail::Props& props) {
+    for (const auto& p : props) ren->AddViewProp(p);
+  };
+  detail::RingLayer ring = detail::build_ring(in, opt, f, opt.font_scale);
+  add_all(ring.props);
+  if (opt.show_knee) add_all(detail::build_knee(in, opt.font_scale));
+  if (opt.show_axes) add_all(detail::build_axes(in, opt.font_scale));
+  if (opt.show_overlay) add_all(detail::build_overlay(in, opt, f, opt.font_scale));
+
+  impl_->strip = ring.strip;
+  if (ring.strip) impl_->picker->AddPickList(ring.strip);
+  impl_->shape = in.ring.shape;
+  if (!impl_->camera_placed) set_camera(CameraPreset::Iso);
+}
+
+void Scene::set_camera(CameraPreset preset) {
+  vtkCamera* cam = impl_->renderer->GetActiveCamera();
+  // The thigh frame has gravity along +Z: screen "up" is -Z except in the top view.
+  Vec3 dir(0.55, 1.0, -0.75), up(0, 0, -1);
+  switch (preset) {
+    case CameraPreset::Iso: dir = Vec3(0.55, 1.0, -0.75); break;   // from the foot side, anterior, lateral
+    case CameraPreset::Front: dir = Vec3(0, 1, 0); break;          // along the femur: the ring's plane face-on
+    case CameraPreset::Side: dir = Vec3(1, 0, 0); break;           // along the flexion axis: the sagittal plane
+    case CameraPreset::Top: dir = Vec3(0, 0, -1); up = Vec3(0, -1, 0); break;  // from anterior
+  }
+  dir.normalize();
+  double bounds[6];
+  impl_->renderer->ComputeVisiblePropBounds(bounds);
+  Vec3 c(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
+  if (!std::isfinite(c.x()) || bounds[0] > bounds[1]) c = Vec3(76, 0, -30);
+  cam->SetFocalPoint(c.x(), c.y(), c.z());
+  cam->SetPosition(c.x() + 500 * dir.x(), c.y() + 500 * dir.y(), c.z() + 500 * dir.z());
+  cam->SetViewUp(up.x(), up.y(), up.z());
+  cam->SetViewAngle(30);
+  impl_->renderer->ResetCamera();
+  cam->Zoom(1.25);
+  impl_->renderer->ResetCameraClippingRange();
+  impl_->camera_placed = true;
+}
+
+std::optional<RingPick> Scene::pick(int x, int y) {
+  vtkRenderer* ren = impl_->renderer;
+  if (impl_->shape.empty() || !ren->GetRenderWindow()) return std::nullopt;
+  size_t best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  if (impl_->picker->Pick(x, y, 0, ren) && impl_->picker->GetActor() == impl_->strip) {
+    double w[3];
+    impl_->picker->GetPickPosition(w);
+    const Vec3 p(w[0], w[1], w[2]);
+    for (size_t i = 0; i < impl_->shape.size(); ++i) {
+      const double d = (impl_->shape[i].position * 1e3 - p).norm();
+      if (d < best_d) best_d = d, best = i;
+    }
+  } else {
+    // The strip is thin: accept the nearest station within 12 px on screen.
+    for (size_t i = 0; i < impl_->shape.size(); ++i) {
+      const Vec3 q = impl_->shape[i].position * 1e3;
+      ren->SetWorldPoint(q.x(), q.y(), q.z(), 1.0);
+      ren->WorldToDisplay();
+      double dsp[3];
+      ren->GetDisplayPoint(dsp);
+      const double d = std::hypot(dsp[0] - x, dsp[1] - y);
+      if (d < best_d) best_d = d, best = i;
+    }
+    if (best_d > 12.0) return std::nullopt;
+  }
+  return RingPick{impl_->shape[best].s, impl_->shape[best]};
+}
+
+}  // namespace kneering::scene

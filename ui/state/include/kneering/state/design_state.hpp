@@ -1,0 +1,92 @@
+#pragma once
+// DesignState: every setting of the desktop application, Qt-free (docs/GUI.md).
+// The window edits it, the solver worker reads it, a session file is it
+// serialized as JSON (design_state_json.hpp). Units are the UI's: mm, deg, GPa.
+#include <string>
+#include <vector>
+
+#include "kneering/knee_kinematics.hpp"
+#include "kneering/ring.hpp"
+
+namespace kneering::state {
+
+// Ranges of the GUI's controls; validate() enforces them.
+inline constexpr double kThetaMaxDeg = 120.0;     // flexion slider 0..120 deg (MODEL.md §1 default range)
+inline constexpr double kThetaStepDeg = 0.5;      // slider resolution
+inline constexpr double kAspectMin = 1.0, kAspectMax = 20.0;    // b/h slider
+inline constexpr double kHMinMm = 0.05, kHMaxMm = 10.0;         // thickness h
+inline constexpr double kRMinMm = 10.0, kRMaxMm = 500.0;        // ring radius R
+
+// The standard materials' names plus "custom".
+const std::vector<std::string>& material_names();
+// Scene colour fields and camera presets as the scene spells them.
+const std::vector<std::string>& color_field_names();   // none, twist, bending, stress
+const std::vector<std::string>& camera_names();        // iso, front, side, top
+
+struct CustomMaterial {
+  double E_gpa = 200.0;          // Young's modulus, GPa, (0, 10000]
+  double nu = 0.3;               // Poisson ratio, (-1, 0.5)
+  double density = 7800.0;       // kg/m^3, [0, 1e5]
+  friend bool operator==(const CustomMaterial&, const CustomMaterial&) = default;
+};
+
+struct SolverSettings {
+  Formulation formulation = Formulation::Quaternion;
+  int nodes = ShootingOptions{}.nodes;                    // [2, 200]
+  int steps_per_segment = ShootingOptions{}.steps_per_segment;  // [1, 10000]
+  double tolerance = ShootingOptions{}.tolerance;         // (0, 1e-2]
+  int max_iterations = ShootingOptions{}.max_iterations;  // [1, 1000]
+  JacobianKind jacobian = ShootingOptions{}.jacobian;
+  friend bool operator==(const SolverSettings&, const SolverSettings&) = default;
+};
+
+struct ViewSettings {
+  std::string color = "none";    // color_field_names()
+  std::string camera = "iso";    // camera_names()
+  double thickness_scale = 1.0;  // drawn h and b exaggeration, [1, 50]
+  bool show_ghost = true;        // undeformed ring
+  bool show_knee = true;         // condyle, plateau, contact
+  friend bool operator==(const ViewSettings&, const ViewSettings&) = default;
+};
+
+struct SweepSettings {
+  double step_deg = 2.0;         // theta sampling of the plots, [0.5, 20] deg
+  friend bool operator==(const SweepSettings&, const SweepSettings&) = default;
+};
+
+struct DesignState {
+  double theta_deg = 30.0;       // flexion, [0, 120] deg
+  std::string material = "steel";  // material_names()
+  CustomMaterial custom;         // used when material == "custom"
+  double aspect = 10.0;          // b/h, [1, 20]; b = aspect * h (MODEL.md §2)
+  double h_mm = 0.635;           // section thickness, mm
+  double R_mm = 76.2;            // ring radius, mm
+  KneeModel knee_model = KneeModel::Pin;  // drawn knee; the ring couples to Model 3 or the pin
+  Offsets offsets = Offsets::Paper;
+  Torsion torsion = Torsion::SaintVenant;
+  bool self_weight = false;
+  SolverSettings solver;
+  ViewSettings view;
+  SweepSettings sweep;
+
+  double b_mm() const { return aspect * h_mm; }
+  double theta_rad() const { return deg_to_rad(theta_deg); }
+  // The joint the ring couples to: Bio for Model 3, Pin otherwise (MODEL.md §5).
+  KneeJoint ring_joint() const;
+  // The material: a standard one by name, or the custom E, nu, density.
+  Material material_value() const;
+
+  // Throws InvalidInput naming the first setting out of range and the range.
+  void validate() const;
+  // The core's inputs. Both validate first (throw InvalidInput).
+  RingDesign ring_design() const;
+  ShootingOptions shooting_options() const;
+
+  friend bool operator==(const DesignState&, const DesignState&) = default;
+};
+
+// True if a and b need different ring solves (material, section, offsets,
+// solver...; not theta or view settings).
+bool same_ring_problem(const DesignState& a, const DesignState& b);
+
+}  // namespace kneering::state

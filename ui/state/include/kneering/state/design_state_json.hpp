@@ -1,0 +1,22 @@
+#pragma once
+// Session files: DesignState as JSON (nlohmann-json), format documented in docs/GUI.md.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "kneering/state/design_state.hpp"
+
+namespace kneering::state {
+
+inline constexpr const char* kSessionFormat = "kneering-session";
+inline constexpr int kSessionVersion = 1;
+
+// Every setting, with "format" and "version" keys.
+nlohmann::ordered_json to_json(const DesignState& s);
+// Reads a session. Missing keys keep their defaults; unknown keys, wrong types,
+// a wrong format/version and values out of range throw InvalidInput naming the key.
+DesignState from_json(const nlohmann::json& j);
+
+std::string to_json_text(const DesignState& s);            // pretty-printed, 2 spaces
+DesignState from_json_text(const std::string& text);       // parse errors -> InvalidInput
+
+}  // namespace kneering::state

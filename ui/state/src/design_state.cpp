@@ -1,0 +1,112 @@
+#include "kneering/state/design_state.hpp"
+
+#include <algorithm>
+#include <tuple>
+
+#include "kneering/errors.hpp"
+
+namespace kneering::state {
+
+namespace {
+void require_member(const std::string& what, const std::string& value,
+                    const std::vector<std::string>& allowed) {
+  if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  throw InvalidInput(what + " '" + value + "' is unknown (allowed: " + list + ")");
+}
+void require_int(const std::string& name, int value, int lo, int hi) {
+  if (value >= lo && value <= hi) return;
+  throw InvalidInput(name + " = " + std::to_string(value) + " is out of range [" + std::to_string(lo) +
+                     ", " + std::to_string(hi) + "]");
+}
+}  // namespace
+
+const std::vector<std::string>& material_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const Material& m : standard_materials()) n.push_back(m.name);
+    n.emplace_back("custom");
+    return n;
+  }();
+  return names;
+}
+
+const std::vector<std::string>& color_field_names() {
+  static const std::vector<std::string> names{"none", "twist", "bending", "stress"};
+  return names;
+}
+
+const std::vector<std::string>& camera_names() {
+  static const std::vector<std::string> names{"iso", "front", "side", "top"};
+  return names;
+}
+
+KneeJoint DesignState::ring_joint() const {
+  return knee_model == KneeModel::RollingSliding ? KneeJoint::Bio : KneeJoint::Pin;
+}
+
+Material DesignState::material_value() const {
+  if (material == "custom") return Material{"custom", custom.E_gpa * 1e9, custom.nu, custom.density};
+  return material_by_name(material);
+}
+
+void DesignState::validate() const {
+  require_in_range("theta", theta_deg, 0, kThetaMaxDeg, "deg");
+  require_member("material", material, material_names());
+  if (material == "custom") {
+    require_in_range("custom E", custom.E_gpa, 1e-6, 1e4, "GPa");
+    require_in_range("custom nu", custom.nu, -0.999, 0.499);
+    require_in_range("custom density", custom.density, 0, 1e5, "kg/m^3");
+  }
+  require_in_range("b/h", aspect, kAspectMin, kAspectMax);
+  require_in_range("h", h_mm, kHMinMm, kHMaxMm, "mm");
+  require_in_range("R", R_mm, kRMinMm, kRMaxMm, "mm");
+  require_in_range("b", b_mm(), 0, R_mm, "mm");
+  require_int("solver nodes", solver.nodes, 2, 200);
+  require_int("solver steps per segment", solver.steps_per_segment, 1, 10000);
+  require_in_range("solver tolerance", solver.tolerance, 1e-15, 1e-2);
+  require_int("solver max iterations", solver.max_iterations, 1, 1000);
+  require_member("colour field", view.color, color_field_names());
+  require_member("camera", view.camera, camera_names());
+  require_in_range("thickness scale", view.thickness_scale, 1, 50);
+  require_in_range("sweep step", sweep.step_deg, 0.5, 20, "deg");
+}
+
+RingDesign DesignState::ring_design() const {
+  validate();
+  RingDesign d;
+  d.material = material_value();
+  d.R = mm_to_m(R_mm);
+  d.h = mm_to_m(h_mm);
+  d.b = mm_to_m(b_mm());
+  d.torsion = torsion;
+  d.knee = ring_joint();
+  d.offsets = offsets;
+  d.self_weight = self_weight;
+  d.validate();
+  return d;
+}
+
+ShootingOptions DesignState::shooting_options() const {
+  validate();
+  ShootingOptions o;
+  o.nodes = solver.nodes;
+  o.steps_per_segment = solver.steps_per_segment;
+  o.tolerance = solver.tolerance;
+  o.max_iterations = solver.max_iterations;
+  o.jacobian = solver.jacobian;
+  std::string error;
+  if (!o.IsValid(&error)) throw InvalidInput(error);
+  return o;
+}
+
+bool same_ring_problem(const DesignState& a, const DesignState& b) {
+  auto key = [](const DesignState& s) {
+    return std::tie(s.material, s.custom, s.aspect, s.h_mm, s.R_mm, s.offsets, s.torsion, s.self_weight,
+                    s.solver);
+  };
+  return key(a) == key(b) && a.ring_joint() == b.ring_joint();
+}
+
+}  // namespace kneering::state

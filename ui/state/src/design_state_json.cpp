@@ -1,0 +1,168 @@
+// DesignState <-> JSON. Missing keys keep defaults; unknown keys are refused so
+// that a misspelt setting is not silently ignored.
+#include "kneering/state/design_state_json.hpp"
+
+#include <set>
+#include <type_traits>
+
+#include "kneering/errors.hpp"
+
+namespace kneering::state {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+namespace {
+
+std::string jacobian_name(JacobianKind k) { return k == JacobianKind::FiniteDifference ? "fd" : "variational"; }
+JacobianKind jacobian_from(const std::string& s) {
+  if (s == "fd") return JacobianKind::FiniteDifference;
+  if (s == "variational") return JacobianKind::Variational;
+  throw InvalidInput("jacobian '" + s + "' is unknown (allowed: variational, fd)");
+}
+
+// Reads the members of one JSON object, naming the full key path in errors.
+class Reader {
+ public:
+  Reader(const json& j, std::string path) : j_(j), path_(std::move(path)) {
+    if (!j_.is_object()) throw InvalidInput("session: '" + where() + "' must be a JSON object");
+  }
+  template <class T>
+  void get(const char* key, T& value) {
+    seen_.insert(key);
+    const auto it = j_.find(key);
+    if (it == j_.end()) return;
+    if constexpr (std::is_same_v<T, int>) {
+      if (!it->is_number_integer())
+        throw InvalidInput("session: '" + name(key) + "' must be an integer (got " + it->dump() + ")");
+    }
+    try {
+      value = it->template get<T>();
+    } catch (const json::exception&) {
+      throw InvalidInput("session: '" + name(key) + "' has the wrong type (" + it->type_name() + ")");
+    }
+  }
+  Reader child(const char* key) {
+    seen_.insert(key);
+    const auto it = j_.find(key);
+    static const json empty = json::object();
+    return Reader(it == j_.end() ? empty : *it, name(key));
+  }
+  // Throws for keys that get()/child() never asked for.
+  void finish() const {
+    for (const auto& [key, value] : j_.items())
+      if (!seen_.count(key)) throw InvalidInput("session: unknown key '" + name(key.c_str()) + "'");
+  }
+
+ private:
+  std::string where() const { return path_.empty() ? "(top level)" : path_; }
+  std::string name(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+  const json& j_;
+  std::string path_;
+  std::set<std::string> seen_;
+};
+
+template <class E, class Parse>
+void get_enum(Reader& r, const char* key, E& value, Parse parse, std::string current) {
+  r.get(key, current);
+  value = parse(current);
+}
+
+}  // namespace
+
+ordered_json to_json(const DesignState& s) {
+  ordered_json j;
+  j["format"] = kSessionFormat;
+  j["version"] = kSessionVersion;
+  j["theta_deg"] = s.theta_deg;
+  j["material"] = s.material;
+  j["custom_material"] = {{"E_gpa", s.custom.E_gpa}, {"nu", s.custom.nu}, {"density_kg_m3", s.custom.density}};
+  j["section"] = {{"aspect", s.aspect}, {"h_mm", s.h_mm}, {"R_mm", s.R_mm}};
+  j["knee_model"] = std::string(to_string(s.knee_model));
+  j["offsets"] = std::string(to_string(s.offsets));
+  j["torsion"] = std::string(to_string(s.torsion));
+  j["self_weight"] = s.self_weight;
+  j["solver"] = {{"formulation", std::string(to_string(s.solver.formulation))},
+                 {"nodes", s.solver.nodes},
+                 {"steps_per_segment", s.solver.steps_per_segment},
+                 {"tolerance", s.solver.tolerance},
+                 {"max_iterations", s.solver.max_iterations},
+                 {"jacobian", jacobian_name(s.solver.jacobian)}};
+  j["view"] = {{"color", s.view.color},
+               {"camera", s.view.camera},
+               {"thickness_scale", s.view.thickness_scale},
+               {"show_ghost", s.view.show_ghost},
+               {"show_knee", s.view.show_knee}};
+  j["sweep"] = {{"step_deg", s.sweep.step_deg}};
+  return j;
+}
+
+DesignState from_json(const json& j) {
+  DesignState s;
+  Reader top(j, "");
+  std::string format;
+  int version = 0;
+  top.get("format", format);
+  top.get("version", version);
+  if (format != kSessionFormat)
+    throw InvalidInput("session: 'format' is '" + format + "', expected '" + kSessionFormat + "'");
+  if (version != kSessionVersion)
+    throw InvalidInput("session: 'version' is " + std::to_string(version) + ", this build reads version " +
+                       std::to_string(kSessionVersion));
+  top.get("theta_deg", s.theta_deg);
+  top.get("material", s.material);
+  Reader custom = top.child("custom_material");
+  custom.get("E_gpa", s.custom.E_gpa);
+  custom.get("nu", s.custom.nu);
+  custom.get("density_kg_m3", s.custom.density);
+  custom.finish();
+  Reader section = top.child("section");
+  section.get("aspect", s.aspect);
+  section.get("h_mm", s.h_mm);
+  section.get("R_mm", s.R_mm);
+  section.finish();
+  get_enum(top, "knee_model", s.knee_model, knee_model_from_string, std::string(to_string(s.knee_model)));
+  get_enum(top, "offsets", s.offsets, offsets_from_string, std::string(to_string(s.offsets)));
+  get_enum(top, "torsion", s.torsion, torsion_from_string, std::string(to_string(s.torsion)));
+  top.get("self_weight", s.self_weight);
+  Reader solver = top.child("solver");
+  get_enum(solver, "formulation", s.solver.formulation, formulation_from_string,
+           std::string(to_string(s.solver.formulation)));
+  solver.get("nodes", s.solver.nodes);
+  solver.get("steps_per_segment", s.solver.steps_per_segment);
+  solver.get("tolerance", s.solver.tolerance);
+  solver.get("max_iterations", s.solver.max_iterations);
+  get_enum(solver, "jacobian", s.solver.jacobian, jacobian_from, jacobian_name(s.solver.jacobian));
+  solver.finish();
+  Reader view = top.child("view");
+  view.get("color", s.view.color);
+  view.get("camera", s.view.camera);
+  view.get("thickness_scale", s.view.thickness_scale);
+  view.get("show_ghost", s.view.show_ghost);
+  view.get("show_knee", s.view.show_knee);
+  view.finish();
+  Reader sweep = top.child("sweep");
+  sweep.get("step_deg", s.sweep.step_deg);
+  sweep.finish();
+  top.finish();
+  try {
+    s.validate();
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(std::string("session: ") + e.what());
+  }
+  return s;
+}
+
+std::string to_json_text(const DesignState& s) { return to_json(s).dump(2) + "\n"; }
+
+DesignState from_json_text(const std::string& text) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InvalidInput(std::string("session: not valid JSON (") + e.what() + ")");
+  }
+  return from_json(j);
+}
+
+}  // namespace kneering::state

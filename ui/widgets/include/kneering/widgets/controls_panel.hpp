@@ -1,0 +1,67 @@
+#pragma once
+// The controls: flexion (slider, spin box, play), material, section, knee,
+// view and solver settings. The one place that maps widgets to DesignState:
+// state() reads every widget, set_state() writes every widget, and every
+// edit emits state_changed() with the whole new state.
+#include <QWidget>
+
+#include "kneering/state/design_state.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QSlider;
+class QSpinBox;
+class QTimer;
+class QToolButton;
+class QPushButton;
+
+namespace kneering::widgets {
+
+class ControlsPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ControlsPanel(QWidget* parent = nullptr);
+  state::DesignState state() const;
+  // Shows s (validated: throws InvalidInput) without emitting state_changed.
+  void set_state(const state::DesignState& s);
+  void set_theta_deg(double deg);  // as if the user moved the slider
+  void set_playing(bool on);
+  bool playing() const;
+
+  // For tests: the editors.
+  QDoubleSpinBox* theta_box() const { return theta_; }
+  QSlider* theta_slider() const { return theta_slider_; }
+  QComboBox* material_box() const { return material_; }
+  QDoubleSpinBox* aspect_box() const { return aspect_; }
+  QComboBox* knee_box() const { return knee_; }
+
+ signals:
+  void state_changed(const kneering::state::DesignState& s);
+  void reset_view_requested();
+
+ private:
+  QWidget* flexion_group();
+  QWidget* material_group();
+  QWidget* section_group();
+  QWidget* knee_group();
+  QWidget* view_group();
+  QWidget* solver_group();
+  void changed();
+  void show_material_values();
+  void sync_b_from_aspect();
+  void step_animation();
+
+  bool updating_ = false;
+  state::CustomMaterial custom_memory_;  // kept while a standard material is shown
+  QDoubleSpinBox *theta_, *E_, *nu_, *density_, *aspect_, *b_, *h_, *R_, *thickness_, *sweep_step_;
+  QSlider *theta_slider_, *aspect_slider_;
+  QToolButton* play_;
+  QTimer* timer_;
+  double play_direction_ = 1.0;
+  QComboBox *material_, *knee_, *offsets_, *torsion_, *color_, *camera_, *formulation_, *jacobian_;
+  QCheckBox *self_weight_, *ghost_, *show_knee_;
+  QSpinBox *nodes_, *steps_, *tolerance_exp_, *max_iter_;
+};
+
+}  // namespace kneering::widgets

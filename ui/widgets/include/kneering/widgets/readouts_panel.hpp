@@ -1,0 +1,34 @@
+#pragma once
+// The numbers beside the view: ring end (X_e, Y_e, Z_e, M_t, end loads), knee
+// (contact, f_n, f_theta, tau_a with and without the ring), solver (status,
+// iterations, residual, time) and the picked station.
+#include <QMap>
+#include <QWidget>
+
+#include "kneering/scene/scene.hpp"
+#include "kneering/widgets/solve_worker.hpp"
+
+class QLabel;
+class QGridLayout;
+
+namespace kneering::widgets {
+
+class ReadoutsPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ReadoutsPanel(QWidget* parent = nullptr);
+  void show_result(const SolveResult& r);
+  // Marks the numbers as stale (the last good state stays) with the failure.
+  void show_failure(const QString& message);
+  void show_pick(const scene::RingPick& p);
+  // The displayed text of a readout by key ("Xe", "Ye", "Ze", "Mt", "Mt_norm",
+  // "f_n_free", "f_n_ring", ..., "iterations", "residual"), for tests.
+  QString text(const QString& key) const;
+
+ private:
+  QLabel* add(QGridLayout* grid, int row, const QString& key, const QString& label, const QString& tip, int col = 1);
+  QMap<QString, QLabel*> values_;
+  QLabel* status_;
+};
+
+}  // namespace kneering::widgets

@@ -1,0 +1,66 @@
+#pragma once
+// Ring solves off the UI thread. request() may be called at any rate: while a
+// solve runs only the newest pending request is kept (coalescing), and every
+// solve starts from the nearest converged solution of the same problem.
+#include <QMutex>
+#include <QObject>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "kneering/knee_dynamics.hpp"
+#include "kneering/knee_kinematics.hpp"
+#include "kneering/ring.hpp"
+#include "kneering/state/design_state.hpp"
+
+namespace kneering::widgets {
+
+struct SolveResult {
+  quint64 id = 0;                 // the request's number
+  state::DesignState state;       // the inputs
+  bool usable = false;            // ring converged and inputs valid
+  std::string error;              // invalid input message, or the solver's failure report
+  RingSolution ring;              // when usable
+  KneeKinematics knee;            // of state.knee_model at theta
+  KneeForces without_ring, with_ring;  // (6a-c)
+  double wall_time_s = 0;         // whole request (solve + dynamics)
+};
+using SolveResultPtr = std::shared_ptr<const SolveResult>;
+
+// Lives in its own QThread (moveToThread); request() is thread-safe.
+class SolveWorker : public QObject {
+  Q_OBJECT
+ public:
+  explicit SolveWorker(QObject* parent = nullptr);
+  ~SolveWorker() override;
+  // Replaces any pending request; returns its id.
+  quint64 request(const state::DesignState& s);
+  // True while a request is pending or being solved.
+  bool busy() const;
+
+  // Solves s synchronously (no thread), warm-started from *warm if given. The
+  // same computation request() runs in the worker thread; used by tests.
+  static SolveResult solve_now(const state::DesignState& s, const RingSolution* warm = nullptr,
+                               const RingModel* model = nullptr);
+
+ signals:
+  void finished(kneering::widgets::SolveResultPtr result);
+
+ private:
+  void process();
+  const RingSolution* nearest_converged(double theta) const;
+
+  mutable QMutex mutex_;
+  std::optional<state::DesignState> pending_;
+  quint64 next_id_ = 0, pending_id_ = 0;
+  bool scheduled_ = false;
+  // Worker thread only:
+  std::optional<state::DesignState> problem_;
+  std::unique_ptr<RingModel> model_;
+  std::map<double, RingSolution> converged_;  // by theta, for problem_
+};
+
+}  // namespace kneering::widgets
+
+Q_DECLARE_METATYPE(kneering::widgets::SolveResultPtr)

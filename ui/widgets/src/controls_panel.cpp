@@ -1,0 +1,378 @@
+#include "kneering/widgets/controls_panel.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStyle>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "kneering/errors.hpp"
+
+namespace kneering::widgets {
+
+using state::DesignState;
+
+namespace {
+constexpr int kSliderPerDeg = 2;     // 0.5 deg steps
+constexpr int kAspectSliderScale = 10;  // b/h in steps of 0.1
+constexpr double kPlayStepDeg = 1.5; // per animation tick (33 ms: 45 deg/s)
+
+QDoubleSpinBox* spin(double lo, double hi, double step, int decimals, const QString& suffix, const QString& tip) {
+  auto* s = new QDoubleSpinBox;
+  s->setRange(lo, hi);
+  s->setSingleStep(step);
+  s->setDecimals(decimals);
+  s->setSuffix(suffix);
+  s->setToolTip(tip);
+  s->setKeyboardTracking(false);  // emit on commit, not per typed digit
+  s->setAccelerated(true);
+  return s;
+}
+QSpinBox* ispin(int lo, int hi, const QString& tip) {
+  auto* s = new QSpinBox;
+  s->setRange(lo, hi);
+  s->setToolTip(tip);
+  s->setKeyboardTracking(false);
+  return s;
+}
+QComboBox* combo(const QList<std::pair<QString, QString>>& items, const QString& tip) {
+  auto* c = new QComboBox;
+  for (const auto& [label, data] : items) c->addItem(label, data);
+  c->setToolTip(tip);
+  return c;
+}
+void select_data(QComboBox* c, const QString& data) {
+  const int i = c->findData(data);
+  if (i >= 0) c->setCurrentIndex(i);
+}
+QString str(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
+}  // namespace
+
+ControlsPanel::ControlsPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(6, 6, 6, 6);
+  layout->addWidget(flexion_group());
+  layout->addWidget(material_group());
+  layout->addWidget(section_group());
+  layout->addWidget(knee_group());
+  layout->addWidget(view_group());
+  layout->addWidget(solver_group());
+  layout->addStretch(1);
+  set_state(DesignState{});
+}
+
+QWidget* ControlsPanel::flexion_group() {
+  auto* g = new QGroupBox(tr("Flexion θ"));
+  auto* row = new QHBoxLayout(g);
+  theta_slider_ = new QSlider(Qt::Horizontal);
+  theta_slider_->setRange(0, static_cast<int>(state::kThetaMaxDeg) * kSliderPerDeg);
+  theta_slider_->setToolTip(tr("Flexion angle θ of the knee, 0-120° in 0.5° steps"));
+  theta_ = spin(0, state::kThetaMaxDeg, state::kThetaStepDeg, 1, tr(" °"), tr("Flexion angle θ, degrees [0, 120]"));
+  play_ = new QToolButton;
+  play_->setCheckable(true);
+  play_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+  play_->setToolTip(tr("Animate a flexion cycle 0 → 120 → 0° (45 °/s)"));
+  timer_ = new QTimer(this);
+  timer_->setInterval(33);
+  row->addWidget(theta_slider_, 1);
+  row->addWidget(theta_);
+  row->addWidget(play_);
+  connect(theta_slider_, &QSlider::valueChanged, this, [this](int v) {
+    if (!updating_) theta_->setValue(double(v) / kSliderPerDeg);
+  });
+  connect(theta_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+    const QSignalBlocker b(theta_slider_);
+    theta_slider_->setValue(static_cast<int>(std::lround(v * kSliderPerDeg)));
+    changed();
+  });
+  connect(play_, &QToolButton::toggled, this, &ControlsPanel::set_playing);
+  connect(timer_, &QTimer::timeout, this, &ControlsPanel::step_animation);
+  return g;
+}
+
+QWidget* ControlsPanel::material_group() {
+  auto* g = new QGroupBox(tr("Material"));
+  auto* form = new QFormLayout(g);
+  material_ = combo({{tr("steel"), "steel"}, {tr("titanium"), "titanium"}, {tr("aluminum"), "aluminum"},
+                     {tr("delrin"), "delrin"}, {tr("custom…"), "custom"}},
+                    tr("Ring material (Table 3); custom: enter E, ν and density"));
+  E_ = spin(0.001, 10000, 1, 3, tr(" GPa"), tr("Young's modulus E, GPa (0, 10000]"));
+  nu_ = spin(-0.99, 0.49, 0.01, 3, "", tr("Poisson ratio ν, (-1, 0.5)"));
+  density_ = spin(0, 100000, 10, 0, tr(" kg/m³"), tr("Density, kg/m³ [0, 100000] (for the self-weight option)"));
+  form->addRow(tr("Material"), material_);
+  form->addRow(tr("E"), E_);
+  form->addRow(tr("ν"), nu_);
+  form->addRow(tr("Density"), density_);
+  connect(material_, &QComboBox::currentIndexChanged, this, [this] {
+    show_material_values();
+    changed();
+  });
+  for (auto* s : {E_, nu_, density_}) connect(s, &QDoubleSpinBox::valueChanged, this, &ControlsPanel::changed);
+  return g;
+}
+
+QWidget* ControlsPanel::section_group() {
+  auto* g = new QGroupBox(tr("Section and ring"));
+  auto* form = new QFormLayout(g);
+  aspect_slider_ = new QSlider(Qt::Horizontal);
+  aspect_slider_->setRange(int(state::kAspectMin * kAspectSliderScale), int(state::kAspectMax * kAspectSliderScale));
+  aspect_slider_->setToolTip(tr("Aspect ratio b/h [1, 20]; h is kept, b = (b/h)·h"));
+  aspect_ = spin(state::kAspectMin, state::kAspectMax, 0.1, 2, "", aspect_slider_->toolTip());
+  auto* row = new QHBoxLayout;
+  row->addWidget(aspect_slider_, 1);
+  row->addWidget(aspect_);
+  b_ = spin(state::kAspectMin * 0.635, state::kAspectMax * 0.635, 0.05, 3, tr(" mm"),
+            tr("Section width b (in the ring plane), mm; changes b/h"));
+  h_ = spin(state::kHMinMm, state::kHMaxMm, 0.01, 3, tr(" mm"),
+            tr("Section thickness h, mm [0.05, 10]; b/h is kept"));
+  R_ = spin(state::kRMinMm, state::kRMaxMm, 1, 1, tr(" mm"), tr("Ring radius R, mm [10, 500] (arc length πR)"));
+  form->addRow(tr("b/h"), row);
+  form->addRow(tr("b"), b_);
+  form->addRow(tr("h"), h_);
+  form->addRow(tr("R"), R_);
+  connect(aspect_slider_, &QSlider::valueChanged, this, [this](int v) {
+    if (!updating_) aspect_->setValue(double(v) / kAspectSliderScale);
+  });
+  connect(aspect_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+    const QSignalBlocker bs(aspect_slider_);
+    aspect_slider_->setValue(static_cast<int>(std::lround(v * kAspectSliderScale)));
+    sync_b_from_aspect();
+    changed();
+  });
+  connect(b_, &QDoubleSpinBox::valueChanged, this, [this](double b) {
+    if (updating_) return;
+    aspect_->setValue(b / h_->value());  // clamps to [1, 20]; emits changed()
+    sync_b_from_aspect();
+  });
+  connect(h_, &QDoubleSpinBox::valueChanged, this, [this] {
+    sync_b_from_aspect();
+    changed();
+  });
+  connect(R_, &QDoubleSpinBox::valueChanged, this, &ControlsPanel::changed);
+  return g;
+}
+
+QWidget* ControlsPanel::knee_group() {
+  auto* g = new QGroupBox(tr("Knee"));
+  auto* form = new QFormLayout(g);
+  const QString coupling = tr("The ring couples to Model 3 (bio-joint offsets (9)) when Model 3 is chosen, "
+                              "and to the pin joint otherwise; Models 1 and 2 change the drawn knee and "
+                              "its contact point only.");
+  knee_ = combo({{tr("pin joint"), "pin"}, {tr("Model 1 (two circles)"), "1"}, {tr("Model 2 (rolling)"), "2"},
+                 {tr("Model 3 (rolling + sliding)"), "3"}},
+                tr("Knee model. ") + coupling);
+  offsets_ = combo({{tr("paper (9)"), "paper"}, {tr("kinematic h·e_r + s·e_θ"), "kinematic"}, {tr("none"), "none"}},
+                   tr("Calf foot offsets (Y_e, Z_e) with Model 3: the paper's (9), the full kinematic "
+                      "displacement, or none (pin)"));
+  torsion_ = combo({{tr("Saint-Venant"), "saint-venant"}, {tr("polar I22 + I33"), "polar"}},
+                   tr("Torsion constant J of the rectangular section"));
+  self_weight_ = new QCheckBox(tr("ring self-weight"));
+  self_weight_->setToolTip(tr("Distributed weight density·A·g along +Z"));
+  form->addRow(tr("Model"), knee_);
+  form->addRow(tr("Offsets"), offsets_);
+  form->addRow(tr("Torsion"), torsion_);
+  form->addRow(self_weight_);
+  for (auto* c : {knee_, offsets_, torsion_}) connect(c, &QComboBox::currentIndexChanged, this, &ControlsPanel::changed);
+  connect(self_weight_, &QCheckBox::toggled, this, &ControlsPanel::changed);
+  return g;
+}
+
+QWidget* ControlsPanel::view_group() {
+  auto* g = new QGroupBox(tr("View"));
+  auto* form = new QFormLayout(g);
+  color_ = combo({{tr("none"), "none"}, {tr("twist ρ1 (1/m)"), "twist"}, {tr("bending ρ2, ρ3 (1/m)"), "bending"},
+                  {tr("bending stress (MPa)"), "stress"}},
+                 tr("Colour the ring by a field of the solution"));
+  camera_ = combo({{tr("iso"), "iso"}, {tr("front"), "front"}, {tr("side"), "side"}, {tr("top"), "top"}},
+                  tr("Camera preset"));
+  auto* reset = new QPushButton(tr("Reset view"));
+  reset->setToolTip(tr("Back to the camera preset (key r in the view)"));
+  auto* row = new QHBoxLayout;
+  row->addWidget(camera_, 1);
+  row->addWidget(reset);
+  thickness_ = spin(1, 50, 1, 1, tr(" ×"), tr("Drawn thickness exaggeration of b and h [1, 50] (display only)"));
+  ghost_ = new QCheckBox(tr("undeformed ring"));
+  show_knee_ = new QCheckBox(tr("knee"));
+  auto* checks = new QHBoxLayout;
+  checks->addWidget(ghost_);
+  checks->addWidget(show_knee_);
+  form->addRow(tr("Colour"), color_);
+  form->addRow(tr("Camera"), row);
+  form->addRow(tr("Thickness"), thickness_);
+  form->addRow(checks);
+  for (auto* c : {color_, camera_}) connect(c, &QComboBox::currentIndexChanged, this, &ControlsPanel::changed);
+  connect(thickness_, &QDoubleSpinBox::valueChanged, this, &ControlsPanel::changed);
+  for (auto* c : {ghost_, show_knee_}) connect(c, &QCheckBox::toggled, this, &ControlsPanel::changed);
+  connect(reset, &QPushButton::clicked, this, &ControlsPanel::reset_view_requested);
+  return g;
+}
+
+QWidget* ControlsPanel::solver_group() {
+  auto* g = new QGroupBox(tr("Solver"));
+  g->setCheckable(false);
+  auto* form = new QFormLayout(g);
+  formulation_ = combo({{tr("quaternion (global p, q, n, m)"), "quaternion"}, {tr("paper (13 variables)"), "paper"}},
+                       tr("Rod equations: the singularity-free quaternion form or the paper's (13)-(18)"));
+  jacobian_ = combo({{tr("variational (exact)"), "variational"}, {tr("finite differences"), "fd"}},
+                    tr("How the Newton matrix DC is built (A.3)"));
+  nodes_ = ispin(2, 200, tr("Multiple-shooting nodes m [2, 200]"));
+  steps_ = ispin(1, 10000, tr("RK4 steps per segment [1, 10000]"));
+  tolerance_exp_ = ispin(2, 15, tr("Newton stops when ||C||∞ < 10^-N (normalized units)"));
+  tolerance_exp_->setPrefix(tr("1e-"));
+  max_iter_ = ispin(1, 1000, tr("Newton iterations per solve [1, 1000]"));
+  sweep_step_ = spin(0.5, 20, 0.5, 1, tr(" °"), tr("θ step of the plots' sweep, degrees [0.5, 20]"));
+  form->addRow(tr("Equations"), formulation_);
+  form->addRow(tr("Jacobian"), jacobian_);
+  form->addRow(tr("Nodes"), nodes_);
+  form->addRow(tr("RK4 steps"), steps_);
+  form->addRow(tr("Tolerance"), tolerance_exp_);
+  form->addRow(tr("Max iterations"), max_iter_);
+  form->addRow(tr("Plot step"), sweep_step_);
+  for (auto* c : {formulation_, jacobian_}) connect(c, &QComboBox::currentIndexChanged, this, &ControlsPanel::changed);
+  for (auto* s : {nodes_, steps_, tolerance_exp_, max_iter_}) connect(s, &QSpinBox::valueChanged, this, &ControlsPanel::changed);
+  connect(sweep_step_, &QDoubleSpinBox::valueChanged, this, &ControlsPanel::changed);
+  return g;
+}
+
+void ControlsPanel::show_material_values() {
+  const QString name = material_->currentData().toString();
+  const bool custom = name == "custom";
+  for (auto* s : {E_, nu_, density_}) s->setEnabled(custom);
+  if (custom || updating_) return;
+  const Material m = material_by_name(name.toStdString());
+  const bool was = updating_;
+  updating_ = true;
+  {
+    const QSignalBlocker b1(E_), b2(nu_), b3(density_);
+    E_->setValue(m.E * 1e-9);
+    nu_->setValue(m.nu);
+    density_->setValue(m.density);
+  }
+  updating_ = was;
+}
+
+void ControlsPanel::sync_b_from_aspect() {
+  const QSignalBlocker b(b_);
+  b_->setRange(state::kAspectMin * h_->value(), state::kAspectMax * h_->value());
+  b_->setValue(aspect_->value() * h_->value());
+}
+
+DesignState ControlsPanel::state() const {
+  DesignState s;
+  s.theta_deg = theta_->value();
+  s.material = material_->currentData().toString().toStdString();
+  if (s.material == "custom") s.custom = {E_->value(), nu_->value(), density_->value()};
+  else s.custom = custom_memory_;
+  s.aspect = aspect_->value();
+  s.h_mm = h_->value();
+  s.R_mm = R_->value();
+  s.knee_model = knee_model_from_string(knee_->currentData().toString().toStdString());
+  s.offsets = offsets_from_string(offsets_->currentData().toString().toStdString());
+  s.torsion = torsion_from_string(torsion_->currentData().toString().toStdString());
+  s.self_weight = self_weight_->isChecked();
+  s.solver.formulation = formulation_from_string(formulation_->currentData().toString().toStdString());
+  s.solver.jacobian = jacobian_->currentData().toString() == "fd" ? JacobianKind::FiniteDifference
+                                                                   : JacobianKind::Variational;
+  s.solver.nodes = nodes_->value();
+  s.solver.steps_per_segment = steps_->value();
+  s.solver.tolerance = std::pow(10.0, -tolerance_exp_->value());
+  s.solver.max_iterations = max_iter_->value();
+  s.view.color = color_->currentData().toString().toStdString();
+  s.view.camera = camera_->currentData().toString().toStdString();
+  s.view.thickness_scale = thickness_->value();
+  s.view.show_ghost = ghost_->isChecked();
+  s.view.show_knee = show_knee_->isChecked();
+  s.sweep.step_deg = sweep_step_->value();
+  return s;
+}
+
+void ControlsPanel::set_state(const DesignState& s) {
+  s.validate();
+  updating_ = true;
+  {
+    const QSignalBlocker blockers[] = {QSignalBlocker(theta_), QSignalBlocker(theta_slider_), QSignalBlocker(material_),
+                                       QSignalBlocker(E_), QSignalBlocker(nu_), QSignalBlocker(density_),
+                                       QSignalBlocker(aspect_), QSignalBlocker(aspect_slider_), QSignalBlocker(b_),
+                                       QSignalBlocker(h_), QSignalBlocker(R_), QSignalBlocker(knee_),
+                                       QSignalBlocker(offsets_), QSignalBlocker(torsion_), QSignalBlocker(self_weight_),
+                                       QSignalBlocker(color_), QSignalBlocker(camera_), QSignalBlocker(thickness_),
+                                       QSignalBlocker(ghost_), QSignalBlocker(show_knee_), QSignalBlocker(formulation_),
+                                       QSignalBlocker(jacobian_), QSignalBlocker(nodes_), QSignalBlocker(steps_),
+                                       QSignalBlocker(tolerance_exp_), QSignalBlocker(max_iter_),
+                                       QSignalBlocker(sweep_step_)};
+    theta_->setValue(s.theta_deg);
+    theta_slider_->setValue(static_cast<int>(std::lround(s.theta_deg * kSliderPerDeg)));
+    select_data(material_, QString::fromStdString(s.material));
+    custom_memory_ = s.custom;
+    E_->setValue(s.custom.E_gpa);
+    nu_->setValue(s.custom.nu);
+    density_->setValue(s.custom.density);
+    h_->setValue(s.h_mm);
+    aspect_->setValue(s.aspect);
+    aspect_slider_->setValue(static_cast<int>(std::lround(s.aspect * kAspectSliderScale)));
+    R_->setValue(s.R_mm);
+    select_data(knee_, str(to_string(s.knee_model)));
+    select_data(offsets_, str(to_string(s.offsets)));
+    select_data(torsion_, str(to_string(s.torsion)));
+    self_weight_->setChecked(s.self_weight);
+    select_data(color_, QString::fromStdString(s.view.color));
+    select_data(camera_, QString::fromStdString(s.view.camera));
+    thickness_->setValue(s.view.thickness_scale);
+    ghost_->setChecked(s.view.show_ghost);
+    show_knee_->setChecked(s.view.show_knee);
+    select_data(formulation_, str(to_string(s.solver.formulation)));
+    select_data(jacobian_, s.solver.jacobian == JacobianKind::FiniteDifference ? "fd" : "variational");
+    nodes_->setValue(s.solver.nodes);
+    steps_->setValue(s.solver.steps_per_segment);
+    tolerance_exp_->setValue(static_cast<int>(std::lround(-std::log10(s.solver.tolerance))));
+    max_iter_->setValue(s.solver.max_iterations);
+    sweep_step_->setValue(s.sweep.step_deg);
+    sync_b_from_aspect();
+  }
+  updating_ = false;
+  show_material_values();
+}
+
+void ControlsPanel::changed() {
+  if (updating_) return;
+  if (material_->currentData().toString() == "custom") custom_memory_ = {E_->value(), nu_->value(), density_->value()};
+  emit state_changed(state());
+}
+
+void ControlsPanel::set_theta_deg(double deg) { theta_->setValue(deg); }
+
+void ControlsPanel::set_playing(bool on) {
+  {
+    const QSignalBlocker b(play_);
+    play_->setChecked(on);
+  }
+  play_->setIcon(style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+  if (on) timer_->start();
+  else timer_->stop();
+}
+
+bool ControlsPanel::playing() const { return timer_->isActive(); }
+
+void ControlsPanel::step_animation() {
+  double t = theta_->value() + play_direction_ * kPlayStepDeg;
+  if (t >= state::kThetaMaxDeg) {
+    t = state::kThetaMaxDeg;
+    play_direction_ = -1;
+  } else if (t <= 0) {
+    t = 0;
+    play_direction_ = 1;
+  }
+  theta_->setValue(t);
+}
+
+}  // namespace kneering::widgets

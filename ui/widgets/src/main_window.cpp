@@ -1,0 +1,260 @@
+// Main window: layout, the solve / sweep flow, screenshots. Menus, sessions
+// and settings are in main_window_menus.cpp.
+#include "kneering/widgets/main_window.hpp"
+
+#include <QCoreApplication>
+#include <QDockWidget>
+#include <QLabel>
+#include <QPainter>
+#include <QProgressBar>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolButton>
+
+#include "kneering/errors.hpp"
+#include "kneering/widgets/controls_panel.hpp"
+#include "kneering/widgets/plots_view.hpp"
+#include "kneering/widgets/readouts_panel.hpp"
+#include "kneering/widgets/ring_view.hpp"
+
+namespace kneering::widgets {
+
+namespace {
+constexpr int kSweepDebounceMs = 250;    // a sweep starts when the design has been still this long
+constexpr int kMarkerIntervalMs = 100;   // plot marker redraws at most 10 per second
+constexpr int kProgressAfterMs = 1000;   // show the progress bar only for sweeps longer than this
+}  // namespace
+
+MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
+    : QMainWindow(parent), options_(options), worker_(new SolveWorker) {
+  setWindowTitle(tr("kneering — bio-joint knee and compliant ring sensor"));
+  setWindowIcon(QIcon(QStringLiteral(":/kneering/kneering.svg")));
+  view_ = new RingView;
+  view_->setObjectName("ring_view");
+  setCentralWidget(view_);
+  build_docks();
+  build_status_bar();
+  build_menus();
+
+  worker_->moveToThread(&solver_thread_);
+  connect(&solver_thread_, &QThread::finished, worker_, &QObject::deleteLater);
+  connect(worker_, &SolveWorker::finished, this, &MainWindow::on_solved);
+  solver_thread_.setObjectName("kneering-solver");
+  solver_thread_.start();
+
+  sweeper_ = new SweepRunner(this);
+  connect(sweeper_, &SweepRunner::progress, this, &MainWindow::on_sweep_progress);
+  connect(sweeper_, &SweepRunner::finished, this, &MainWindow::on_sweep_finished);
+  sweep_timer_ = new QTimer(this);
+  sweep_timer_->setSingleShot(true);
+  sweep_timer_->setInterval(kSweepDebounceMs);
+  connect(sweep_timer_, &QTimer::timeout, this, &MainWindow::start_sweep);
+  marker_timer_ = new QTimer(this);
+  marker_timer_->setSingleShot(true);
+  marker_timer_->setInterval(kMarkerIntervalMs);
+  connect(marker_timer_, &QTimer::timeout, this, [this] { plots_->set_marker(state_.theta_deg); });
+
+  connect(controls_, &ControlsPanel::state_changed, this, &MainWindow::on_state_changed);
+  connect(controls_, &ControlsPanel::reset_view_requested, view_, &RingView::reset_view);
+  connect(view_, &RingView::ring_picked, readouts_, &ReadoutsPanel::show_pick);
+
+  resize(1280, 800);
+  if (options_.use_settings) restore_settings();
+  set_state(controls_->state());
+}
+
+MainWindow::~MainWindow() {
+  sweeper_->cancel();
+  solver_thread_.quit();
+  solver_thread_.wait();
+}
+
+void MainWindow::build_docks() {
+  controls_ = new ControlsPanel;
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(controls_);
+  scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(controls_->sizeHint().width() + 20);
+  auto* left = new QDockWidget(tr("Design"), this);
+  left->setObjectName("dock_controls");
+  left->setWidget(scroll);
+  left->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::LeftDockWidgetArea, left);
+
+  readouts_ = new ReadoutsPanel;
+  auto* rscroll = new QScrollArea;
+  rscroll->setWidget(readouts_);
+  rscroll->setWidgetResizable(true);
+  rscroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  auto* right = new QDockWidget(tr("Readouts"), this);
+  right->setObjectName("dock_readouts");
+  right->setWidget(rscroll);
+  right->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::RightDockWidgetArea, right);
+
+  plots_ = new PlotsView;
+  plots_->setObjectName("plots_view");
+  plots_->setMinimumHeight(220);
+  auto* bottom = new QDockWidget(tr("Sweep 0–120°"), this);
+  bottom->setObjectName("dock_plots");
+  bottom->setWidget(plots_);
+  bottom->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::BottomDockWidgetArea, bottom);
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  resizeDocks({bottom}, {300}, Qt::Vertical);
+  resizeDocks({left, right}, {300, 300}, Qt::Horizontal);
+}
+
+void MainWindow::build_status_bar() {
+  status_ = new QLabel(tr("Ready"));
+  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  progress_ = new QProgressBar;
+  progress_->setMaximumWidth(180);
+  progress_->setFormat(tr("sweep %v/%m"));
+  progress_->hide();
+  cancel_ = new QToolButton;
+  cancel_->setText(tr("Cancel"));
+  cancel_->setToolTip(tr("Cancel the plots' sweep"));
+  cancel_->hide();
+  connect(cancel_, &QToolButton::clicked, this, [this] { sweeper_->cancel(); });
+  statusBar()->addWidget(status_, 1);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+}
+
+QString MainWindow::status_text() const { return status_->text(); }
+
+void MainWindow::set_state(const state::DesignState& s) {
+  controls_->set_state(s);  // throws InvalidInput before anything changes
+  on_state_changed(s);
+}
+
+void MainWindow::on_state_changed(const state::DesignState& s) {
+  try {
+    s.validate();
+  } catch (const InvalidInput& e) {
+    status_->setText(tr("Refused: %1").arg(QString::fromStdString(e.what())));
+    return;
+  }
+  const bool view_only = state_.view.color != s.view.color || state_.view.thickness_scale != s.view.thickness_scale ||
+                         state_.view.show_ghost != s.view.show_ghost || state_.view.show_knee != s.view.show_knee;
+  const bool camera = state_.view.camera != s.view.camera;
+  state_ = s;
+  last_request_ = worker_->request(s);
+  if (camera) view_->set_camera(scene::camera_from_string(s.view.camera));
+  if (view_only) show_scene();
+  if (!swept_ || !state::same_ring_problem(*swept_, s) || swept_->sweep.step_deg != s.sweep.step_deg)
+    sweep_timer_->start();
+  if (!marker_timer_->isActive()) marker_timer_->start();
+}
+
+void MainWindow::on_solved(SolveResultPtr r) {
+  last_result_ = r;
+  if (r->usable) {
+    last_good_ = r;
+    readouts_->show_result(*r);
+    status_->setText(QString::fromStdString(r->ring.summary.BriefReport()));
+    status_->setStyleSheet({});
+    show_scene();
+  } else {
+    readouts_->show_failure(QString::fromStdString(r->error));
+    status_->setText(tr("Solve failed, showing the last good state: %1").arg(QString::fromStdString(r->error)));
+    status_->setStyleSheet(QStringLiteral("color: #b00020"));
+  }
+  emit result_shown(r);
+}
+
+void MainWindow::show_scene() {
+  if (!last_good_) return;
+  scene::SceneInput in;
+  in.design = last_good_->state.ring_design();
+  in.ring = last_good_->ring;
+  in.knee_model = last_good_->state.knee_model;
+  in.theta = last_good_->state.theta_rad();
+  in.status = last_good_->ring.summary.BriefReport();
+  scene::SceneOptions opt;
+  opt.color = scene::color_field_from_string(state_.view.color);
+  opt.thickness_exaggeration = state_.view.thickness_scale;
+  opt.show_ghost = state_.view.show_ghost;
+  opt.show_knee = state_.view.show_knee;
+  view_->show_input(in, opt);
+  frames_at_result_ = view_->framesRendered();
+}
+
+void MainWindow::start_sweep() {
+  swept_ = state_;
+  sweep_clock_.start();
+  progress_->setValue(0);
+  sweeper_->start(state_);
+}
+
+void MainWindow::on_sweep_progress(int done, int total) {
+  progress_->setMaximum(total);
+  progress_->setValue(done);
+  if (sweep_clock_.elapsed() > kProgressAfterMs) {
+    progress_->show();
+    cancel_->show();
+  }
+}
+
+void MainWindow::on_sweep_finished(SweepDataPtr d, const QString& error) {
+  progress_->hide();
+  cancel_->hide();
+  if (!d) {
+    status_->setText(tr("Sweep refused: %1").arg(error));
+    return;
+  }
+  sweep_ = d;
+  plots_->set_figure(state::sweep_figure(*d));
+  plots_->set_marker(state_.theta_deg);
+  if (!d->message.empty()) {
+    statusBar()->showMessage(QString::fromStdString(d->message), 8000);
+    if (d->cancelled) swept_.reset();  // the next edit sweeps again
+  }
+}
+
+bool MainWindow::idle() const {
+  const bool solved = last_result_ && last_result_->id == last_request_ && !worker_->busy();
+  const bool drawn = !last_good_ || !view_->isVisible() || view_->framesRendered() > frames_at_result_;
+  return solved && drawn && !sweeper_->running() && !sweep_timer_->isActive();
+}
+
+bool MainWindow::wait_until_idle(int timeout_ms) {
+  QElapsedTimer clock;
+  clock.start();
+  while (!idle()) {
+    if (clock.elapsed() > timeout_ms) return false;
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+  }
+  QCoreApplication::processEvents();
+  return true;
+}
+
+QImage MainWindow::grab_view() { return view_->grabFramebuffer(); }
+
+QImage MainWindow::grab_window() {
+  QImage image = grab().toImage();
+  // Paint the OpenGL widgets' framebuffers over their places in case grab()
+  // left them black (it depends on the platform plugin).
+  QPainter p(&image);
+  for (VtkGlWidget* w : {static_cast<VtkGlWidget*>(view_), static_cast<VtkGlWidget*>(plots_)}) {
+    if (!w->isVisible()) continue;
+    const QRect r(w->mapTo(this, QPoint(0, 0)), w->size());
+    p.drawImage(r, w->grabFramebuffer());
+  }
+  return image;
+}
+
+bool MainWindow::save_image(const QImage& image, const QString& path, QString* error) {
+  if (image.isNull() || !image.save(path, "PNG")) {
+    *error = tr("Cannot write the image %1").arg(path);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace kneering::widgets

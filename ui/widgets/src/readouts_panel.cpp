@@ -1,0 +1,136 @@
+#include "kneering/widgets/readouts_panel.hpp"
+
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QVBoxLayout>
+
+#include "kneering/units.hpp"
+
+namespace kneering::widgets {
+
+namespace {
+QString num(double v, int precision = 5) { return QString::number(v, 'g', precision); }
+QString vec(const Eigen::Vector3d& v, double scale, int precision = 4) {
+  return QStringLiteral("(%1, %2, %3)").arg(num(v.x() * scale, precision), num(v.y() * scale, precision),
+                                            num(v.z() * scale, precision));
+}
+QGridLayout* group(QVBoxLayout* into, const QString& title) {
+  auto* g = new QGroupBox(title);
+  auto* grid = new QGridLayout(g);
+  grid->setColumnStretch(1, 1);
+  grid->setColumnStretch(2, 1);
+  into->addWidget(g);
+  return grid;
+}
+}  // namespace
+
+ReadoutsPanel::ReadoutsPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(6, 6, 6, 6);
+
+  QGridLayout* ring = group(layout, tr("Ring, calf foot (s = L)"));
+  add(ring, 0, "Xe", tr("X_e"), tr("Slide of the calf foot along X: X(L) − 2R, mm (Fig. 9)"));
+  add(ring, 1, "Ye", tr("Y_e"), tr("Prescribed Y(L), mm"));
+  add(ring, 2, "Ze", tr("Z_e"), tr("Prescribed Z(L), mm"));
+  add(ring, 3, "Mt", tr("M_t"), tr("Twisting moment m(L)·X, N·mm"));
+  add(ring, 4, "Mt_norm", tr("M_t R/(E I33)"), tr("Normalized twisting moment (Fig. 8)"));
+  add(ring, 5, "nL", tr("n(L)"), tr("Internal force at the calf foot, thigh frame XYZ, N"));
+  add(ring, 6, "mL", tr("m(L)"), tr("Internal moment at the calf foot, thigh frame XYZ, N·mm"));
+
+  QGridLayout* knee = group(layout, tr("Knee (6a-c)"));
+  knee->addWidget(new QLabel(tr("<i>without ring</i>")), 0, 1);
+  knee->addWidget(new QLabel(tr("<i>with ring</i>")), 0, 2);
+  add(knee, 1, "f_n_free", tr("f_n"), tr("Normal joint force along e_r, N"));
+  add(knee, 1, "f_n_ring", tr("f_n"), tr("Normal joint force along e_r, N"), 2);
+  add(knee, 2, "f_theta_free", tr("f_θ"), tr("Tangential joint force along e_θ, N"));
+  add(knee, 2, "f_theta_ring", tr("f_θ"), tr("Tangential joint force along e_θ, N"), 2);
+  add(knee, 3, "tau_a_free", tr("τ_a"), tr("Actuator torque about the flexion axis, N·m"));
+  add(knee, 3, "tau_a_ring", tr("τ_a"), tr("Actuator torque about the flexion axis, N·m"), 2);
+  add(knee, 4, "contact", tr("contact"), tr("Contact position of the chosen knee model from the IPTC, mm"));
+  add(knee, 5, "h_slide", tr("h, s_slide"), tr("Model 3 clearance h (8) and slide s_slide (7), mm"));
+
+  QGridLayout* solver = group(layout, tr("Solver"));
+  add(solver, 0, "status", tr("status"), tr("Termination of the multiple-shooting Newton solve"));
+  add(solver, 1, "iterations", tr("iterations"), tr("Newton iterations of this solve"));
+  add(solver, 2, "residual", tr("residual"), tr("Final ||C||∞, normalized units"));
+  add(solver, 3, "time", tr("time"), tr("Wall time of the solve and the dynamics, ms"));
+  status_ = new QLabel;
+  status_->setWordWrap(true);
+  solver->addWidget(status_, 4, 0, 1, 3);
+
+  QGridLayout* pick = group(layout, tr("Picked point (click the ring)"));
+  add(pick, 0, "pick_s", tr("s"), tr("Arc length from the thigh foot, mm"));
+  add(pick, 1, "pick_p", tr("position"), tr("Centreline position XYZ, mm"));
+  add(pick, 2, "pick_n", tr("n(s)"), tr("Internal force, XYZ, N"));
+  add(pick, 3, "pick_m", tr("m(s)"), tr("Internal moment, XYZ, N·mm"));
+  add(pick, 4, "pick_k", tr("ρ1, ρ2, ρ3"), tr("Twist and bending curvatures in the deformed frame, 1/m"));
+  layout->addStretch(1);
+}
+
+QLabel* ReadoutsPanel::add(QGridLayout* grid, int row, const QString& key, const QString& label, const QString& tip,
+                           int col) {
+  if (col == 1) {
+    auto* name = new QLabel(label);
+    name->setToolTip(tip);
+    grid->addWidget(name, row, 0);
+  }
+  auto* value = new QLabel(QStringLiteral("–"));
+  value->setToolTip(tip);
+  value->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  const bool wide = col == 1 && !key.endsWith("_free");
+  grid->addWidget(value, row, col, 1, wide ? 2 : 1);
+  values_[key] = value;
+  return value;
+}
+
+QString ReadoutsPanel::text(const QString& key) const {
+  const auto it = values_.find(key);
+  return it == values_.end() ? QString() : (*it)->text();
+}
+
+void ReadoutsPanel::show_result(const SolveResult& r) {
+  const RingSolution& s = r.ring;
+  auto set = [this](const char* key, const QString& t) { values_[key]->setText(t); };
+  set("Xe", num(m_to_mm(s.Xe)) + " mm");
+  set("Ye", num(m_to_mm(s.Ye)) + " mm");
+  set("Ze", num(m_to_mm(s.Ze)) + " mm");
+  set("Mt", num(s.Mt * 1e3) + " N·mm");
+  set("Mt_norm", num(s.Mt_norm));
+  set("nL", vec(s.force_L, 1.0) + " N");
+  set("mL", vec(s.moment_L, 1e3) + " N·mm");
+  set("f_n_free", num(r.without_ring.f_n) + " N");
+  set("f_n_ring", num(r.with_ring.f_n) + " N");
+  set("f_theta_free", num(r.without_ring.f_theta) + " N");
+  set("f_theta_ring", num(r.with_ring.f_theta) + " N");
+  set("tau_a_free", num(r.without_ring.tau_a) + " N·m");
+  set("tau_a_ring", num(r.with_ring.tau_a) + " N·m");
+  set("contact", num(m_to_mm(r.knee.contact)) + " mm");
+  set("h_slide", num(m_to_mm(r.knee.h), 4) + ", " + num(m_to_mm(r.knee.s_slide), 4) + " mm");
+  set("status", s.summary.IsSolutionUsable() ? tr("converged") : tr("not converged"));
+  set("iterations", QString::number(s.summary.iterations));
+  set("residual", num(s.summary.residual, 3));
+  set("time", num(r.wall_time_s * 1e3, 3) + " ms");
+  status_->setText(QString::fromStdString(s.summary.BriefReport()));
+  status_->setStyleSheet({});
+  for (QLabel* l : values_) l->setEnabled(true);
+}
+
+void ReadoutsPanel::show_failure(const QString& message) {
+  for (QLabel* l : values_) l->setEnabled(false);  // greyed: the last good state
+  values_["status"]->setEnabled(true);
+  values_["status"]->setText(tr("failed (showing last good)"));
+  status_->setText(message);
+  status_->setStyleSheet(QStringLiteral("color: #b00020"));
+}
+
+void ReadoutsPanel::show_pick(const scene::RingPick& p) {
+  values_["pick_s"]->setText(num(m_to_mm(p.s)) + " mm");
+  values_["pick_p"]->setText(vec(p.sample.position, 1e3) + " mm");
+  values_["pick_n"]->setText(vec(p.sample.force, 1.0) + " N");
+  values_["pick_m"]->setText(vec(p.sample.moment, 1e3) + " N·mm");
+  values_["pick_k"]->setText(vec(p.sample.curvature, 1.0) + " 1/m");
+}
+
+}  // namespace kneering::widgets

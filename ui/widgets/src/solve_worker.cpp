@@ -1,0 +1,110 @@
+#include "kneering/widgets/solve_worker.hpp"
+
+#include <QMetaObject>
+#include <QMutexLocker>
+#include <chrono>
+#include <cmath>
+
+#include "kneering/errors.hpp"
+
+namespace kneering::widgets {
+
+namespace {
+constexpr std::size_t kMaxCached = 512;  // converged solutions kept for warm starts
+}
+
+SolveWorker::SolveWorker(QObject* parent) : QObject(parent) { qRegisterMetaType<SolveResultPtr>(); }
+SolveWorker::~SolveWorker() = default;
+
+quint64 SolveWorker::request(const state::DesignState& s) {
+  QMutexLocker lock(&mutex_);
+  pending_ = s;
+  pending_id_ = ++next_id_;
+  if (!scheduled_) {
+    scheduled_ = true;
+    QMetaObject::invokeMethod(this, &SolveWorker::process, Qt::QueuedConnection);
+  }
+  return pending_id_;
+}
+
+bool SolveWorker::busy() const {
+  QMutexLocker lock(&mutex_);
+  return scheduled_;
+}
+
+SolveResult SolveWorker::solve_now(const state::DesignState& s, const RingSolution* warm, const RingModel* model) {
+  const auto start = std::chrono::steady_clock::now();
+  SolveResult r;
+  r.state = s;
+  try {
+    std::optional<RingModel> own;
+    if (!model) model = &own.emplace(s.ring_design(), s.shooting_options(), s.solver.formulation);
+    s.validate();
+    const double theta = s.theta_rad();
+    const KneeGeometry geom;
+    const LegBody body;
+    r.knee = knee_kinematics(s.knee_model, theta, geom, body.omega);
+    r.without_ring = inverse_dynamics(s.ring_joint(), theta, geom, body);
+    r.ring = model->solve(theta, warm);
+    r.usable = r.ring.summary.IsSolutionUsable();
+    if (r.usable)
+      r.with_ring = inverse_dynamics(s.ring_joint(), theta, geom, body, r.ring.calf);
+    else
+      r.error = "ring solve failed at theta = " + format_number(s.theta_deg) + " deg: " + r.ring.summary.BriefReport();
+  } catch (const InvalidInput& e) {
+    r.usable = false;
+    r.error = e.what();
+  } catch (const std::exception& e) {
+    r.usable = false;
+    r.error = std::string("unexpected error: ") + e.what();
+  }
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+const RingSolution* SolveWorker::nearest_converged(double theta) const {
+  if (converged_.empty()) return nullptr;
+  auto hi = converged_.lower_bound(theta);
+  if (hi == converged_.end()) return &std::prev(hi)->second;
+  if (hi == converged_.begin()) return &hi->second;
+  auto lo = std::prev(hi);
+  return (theta - lo->first <= hi->first - theta) ? &lo->second : &hi->second;
+}
+
+void SolveWorker::process() {
+  for (;;) {
+    state::DesignState s;
+    quint64 id = 0;
+    {
+      QMutexLocker lock(&mutex_);
+      if (!pending_) {
+        scheduled_ = false;
+        return;
+      }
+      s = *pending_;
+      id = pending_id_;
+      pending_.reset();
+    }
+    auto result = std::make_shared<SolveResult>();
+    if (!problem_ || !state::same_ring_problem(*problem_, s)) {
+      converged_.clear();
+      model_.reset();
+      problem_.reset();
+      try {
+        model_ = std::make_unique<RingModel>(s.ring_design(), s.shooting_options(), s.solver.formulation);
+        problem_ = s;
+      } catch (const std::exception&) {
+        // solve_now() reports the invalid input.
+      }
+    }
+    *result = solve_now(s, model_ ? nearest_converged(s.theta_rad()) : nullptr, model_.get());
+    result->id = id;
+    if (result->usable && model_) {
+      if (converged_.size() >= kMaxCached) converged_.erase(converged_.begin());
+      converged_[s.theta_rad()] = result->ring;
+    }
+    emit finished(result);
+  }
+}
+
+}  // namespace kneering::widgets
