@@ -79,35 +79,16 @@ def main():
         return np.column_stack([ix, iy, np.cross(ix, iy)])
 
     def rhs(s, Y):
-        out = np.zeros_like(Y)
-        for j in range(Y.shape[1]):
-            D = Y[3:12, j].reshape(3, 3, order="F")
-            n, m = Y[12:15, j], Y[15:18, j]
-            rho = kn + (D.T @ m) / Cn          # (17), local curvature
-            e = (D[:, 0] @ n) / EAn            # (17), axial strain
-            kap = D @ rho                      # Darboux vector, global
-            dp = (1 + e) * D[:, 0]
-            dD = np.column_stack([np.cross(kap, D[:, i]) for i in range(3)])
-            out[0:3, j] = dp
-            out[3:12, j] = dD.reshape(9, order="F")
-            out[12:15, j] = 0.0                # n' = -q_F = 0
-            out[15:18, j] = -np.cross(dp, n)   # m' = -p' x n
-        return out
-
-    c, s_ = math.cos(th), math.sin(th)
-    RX = np.array([[1, 0, 0], [0, c, -s_], [0, s_, c]])
-    Dt = RX @ frame0(Ln)
-
-    def bc(Ya, Yb):
-        D0 = Ya[3:12].reshape(3, 3, order="F")
-        DL = Yb[3:12].reshape(3, 3, order="F")
-        Wm = Dt.T @ DL
-        W = 0.5 * (Wm - Wm.T)
-        return np.concatenate([
-            Ya[0:3], (D0 - frame0(0)).reshape(9, order="F"),
-            [W[2, 1], W[0, 2], W[1, 0]],
-            [Yb[1] - Ye / R, Yb[2] - Ze / R, Yb[12]],
-        ])
+        N = Y.shape[1]
+        D = Y[3:12].reshape(3, 3, N, order="F")          # D[:, i, j] = director i at node j
+        n, m = Y[12:15], Y[15:18]
+        rho = kn[:, None] + np.einsum("kij,kj->ij", D, m) / Cn[:, None]   # (17)
+        e = np.einsum("kj,kj->j", D[:, 0, :], n) / EAn                   # (17)
+        kap = np.einsum("kij,ij->kj", D, rho)                           # Darboux vector
+        dp = (1 + e) * D[:, 0, :]
+        dD = np.stack([np.cross(kap.T, D[:, i, :].T).T for i in range(3)], axis=1)
+        return np.vstack([dp, dD.reshape(9, N, order="F"), np.zeros((3, N)),
+                          -np.cross(dp.T, n.T).T])                      # n' = 0, m' = -p' x n
 
     # Continuation in theta from the undeformed ring.
     s_mesh = np.linspace(0, Ln, 81)
@@ -135,7 +116,7 @@ def main():
             return np.concatenate([Ya[0:3], (D0 - frame0(0)).reshape(9, order="F"),
                                    [W[2, 1], W[0, 2], W[1, 0]],
                                    [Yb[1] - Ye_i / R, Yb[2] - Ze_i / R, Yb[12]]])
-        sol = solve_bvp(rhs, bc_i, s_mesh, Y0, tol=args.tol, max_nodes=200000)
+        sol = solve_bvp(rhs, bc_i, s_mesh, Y0, tol=args.tol, max_nodes=30000)
         if sol.status != 0:
             raise SystemExit(f"solve_bvp failed at theta = {math.degrees(t):.3f} deg: {sol.message}")
         s_mesh, Y0 = sol.x, sol.y

@@ -10,10 +10,10 @@
 namespace kneering::cli {
 
 void add_format_option(CLI::App* app, Format& format) {
-  app->add_option("--format", format, "Output format")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, Format>{{"csv", Format::Csv},
-                                                                       {"json", Format::Json}}))
-      ->default_str("csv");
+  app->add_option_function<std::string>(
+         "--format", [&format](const std::string& v) { format = v == "json" ? Format::Json : Format::Csv; },
+         "Output format: csv | json (default csv)")
+      ->check(CLI::IsMember({"csv", "json"}));
 }
 
 namespace {

@@ -70,10 +70,12 @@ int run_dynamics(const DynamicsOptions& o) {
     const double theta = deg_to_rad(thetas[i]);
     const CalfLoads loads = ring ? solutions[i].calf : CalfLoads{};
     const KneeForces f = inverse_dynamics(joint, theta, g, body, loads);
-    std::vector<nlohmann::json> row{thetas[i], f.r, f.rdot, f.rddot, f.f_n, f.f_theta, f.tau_a};
+    const auto z = [](double x) { return x + 0.0; };  // prints -0 as 0
+    std::vector<nlohmann::json> row{thetas[i], f.r, f.rdot, f.rddot, z(f.f_n), z(f.f_theta), z(f.tau_a)};
     if (ring) {
       const KneeForces bare = inverse_dynamics(joint, theta, g, body);
-      row.insert(row.end(), {loads.f_rr, loads.f_rtheta, loads.tau_r, bare.f_n, bare.f_theta, bare.tau_a});
+      row.insert(row.end(), {z(loads.f_rr), z(loads.f_rtheta), z(loads.tau_r), z(bare.f_n), z(bare.f_theta),
+                             z(bare.tau_a)});
       iterations += solutions[i].summary.iterations;
       max_residual = std::max(max_residual, solutions[i].summary.residual);
     }

@@ -29,17 +29,26 @@ KneeModel drawn_knee(const RenderArgs& a, const RingDesign& d) {
   return knee_model_from_string(a.knee_model);
 }
 
+template <class F>
+auto with_flag(const std::string& flag, F parse) {
+  try {
+    return parse();
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(flag + ": " + e.what());
+  }
+}
+
 int run_render(const RenderArgs& a) {
   // Validate everything before solving or writing anything.
   require_in_range("--theta-deg", a.theta_deg, kThetaMinDeg, kThetaMaxDeg, "deg");
   const ImageSize size = parse_size(a.size, "--size");
-  const scene::CameraPreset camera = scene::camera_from_string(a.camera);
+  const scene::CameraPreset camera = with_flag("--camera", [&] { return scene::camera_from_string(a.camera); });
   scene::SceneOptions opt;
-  opt.color = scene::color_field_from_string(a.color_by);
+  opt.color = with_flag("--color-by", [&] { return scene::color_field_from_string(a.color_by); });
   require_in_range("--thickness-scale", a.thickness_scale, 1, 100);
   opt.thickness_exaggeration = a.thickness_scale;
   const RingDesign design = ring_design(a.ring);
-  const KneeModel knee = drawn_knee(a, design);
+  const KneeModel knee = with_flag("--knee-model", [&] { return drawn_knee(a, design); });
   check_writable(a.out, "--out");
 
   const RingModel model(design, shooting_options(a.ring), formulation(a.ring));

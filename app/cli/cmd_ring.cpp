@@ -22,14 +22,16 @@ struct RingArgs {
   std::string shape_out;
 };
 
-Table ring_table(const std::vector<RingSolution>& sols, const RingDesign& d, const RingCliOptions& o) {
+Table ring_table(const std::vector<double>& deg, const std::vector<RingSolution>& sols, const RingDesign& d,
+                 const RingCliOptions& o) {
   Table t;
   t.columns = {"theta_deg", "Xe_mm", "Ye_mm", "Ze_mm", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm",
                "Mt_norm", "iterations", "residual", "converged"};
   int iterations = 0;
   double wall = 0;
-  for (const RingSolution& s : sols) {
-    t.rows.push_back({rad_to_deg(s.theta), m_to_mm(s.Xe), m_to_mm(s.Ye), m_to_mm(s.Ze), s.force_L.x(),
+  for (size_t i = 0; i < sols.size(); ++i) {
+    const RingSolution& s = sols[i];
+    t.rows.push_back({deg[i], m_to_mm(s.Xe), m_to_mm(s.Ye), m_to_mm(s.Ze), s.force_L.x(),
                       s.force_L.y(), s.force_L.z(), s.moment_L.x(), s.moment_L.y(), s.moment_L.z(), s.Mt_norm,
                       s.summary.iterations, s.summary.residual, s.summary.IsSolutionUsable()});
     iterations += s.summary.iterations;
@@ -51,7 +53,7 @@ Table ring_table(const std::vector<RingSolution>& sols, const RingDesign& d, con
 }
 
 // Centreline and frames of every solution, one row per station.
-std::string shape_csv(const std::vector<RingSolution>& sols) {
+std::string shape_csv(const std::vector<double>& deg, const std::vector<RingSolution>& sols) {
   std::ostringstream out;
   out << "theta_deg,s_mm,x_mm,y_mm,z_mm,ix_x,ix_y,ix_z,iy_x,iy_y,iy_z,iz_x,iz_y,iz_z\n";
   char buf[64];
@@ -59,9 +61,9 @@ std::string shape_csv(const std::vector<RingSolution>& sols) {
     std::snprintf(buf, sizeof buf, ",%.12g", v);
     out << buf;
   };
-  for (const RingSolution& s : sols)
-    for (const RodSample& st : s.shape) {
-      std::snprintf(buf, sizeof buf, "%.10g", rad_to_deg(s.theta));
+  for (size_t i = 0; i < sols.size(); ++i)
+    for (const RodSample& st : sols[i].shape) {
+      std::snprintf(buf, sizeof buf, "%.10g", deg[i]);
       out << buf;
       put(m_to_mm(st.s));
       for (int k = 0; k < 3; ++k) put(m_to_mm(st.position[k]));
@@ -109,8 +111,8 @@ int run_ring(const RingArgs& a) {
     return kExitNotConverged;
   }
   std::ostringstream out;
-  write_table(ring_table(sols, design, a.ring), a.format, out);
-  if (!a.shape_out.empty()) write_atomically(a.shape_out, shape_csv(sols));
+  write_table(ring_table(deg, sols, design, a.ring), a.format, out);
+  if (!a.shape_out.empty()) write_atomically(a.shape_out, shape_csv(deg, sols));
   std::cout << out.str();
   return kExitOk;
 }

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "cli_common.hpp"
 #include "kneering/errors.hpp"
@@ -18,6 +19,19 @@ int main(int argc, char** argv) {
   const Command commands[] = {register_knee(app),   register_dynamics(app), register_ring(app),
                               register_study(app),  register_sensor(app),   register_rod(app),
                               register_render(app), register_figures(app)};
+  // CLI11 reports an unknown command only as "A subcommand is required": name it.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const Command& c : commands) {
+      names += (names.empty() ? "" : ", ") + c.app->get_name();
+      known = known || c.app->get_name() == argv[1];
+    }
+    if (!known) {
+      std::cerr << "kneering-cli: error: unknown subcommand '" << argv[1] << "' (allowed: " << names << ")\n";
+      return kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,12 +1,12 @@
 #pragma once
 // An OSMesa context with a VTK render window on it, for headless PNG output
 // (docs/RENDERING.md). Only in kneering-cli (see osmesa_routing.cpp).
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkSmartPointer.h>
 
 #include <string>
 #include <vector>
 
-class vtkGenericOpenGLRenderWindow;
 struct osmesa_context;
 
 namespace kneering::cli {

@@ -79,8 +79,8 @@ double mean_velocity_ratio(KneeModel model, double theta0, double theta1, const 
   if (theta1 < theta0)
     throw InvalidInput("mean ratio range: theta1 = " + format_number(rad_to_deg(theta1)) +
                        " deg must be >= theta0 = " + format_number(rad_to_deg(theta0)) + " deg");
-  double unused = 0;
-  const auto ratio = [&](double t) { return geometry(model, t, g, unused).ratio; };
+  // Model 3's ratio, (1) over (2): only rho and ds_slide/dtheta are needed.
+  const auto ratio = [&](double t) { return ratio_of(ellipse_rho(t, g), model3_s_slide_d1(t, g.a)); };
   switch (model) {
     case KneeModel::Pin: return kNaN;          // neither rolls nor slides
     case KneeModel::TwoCircles: return kModel1Ratio;

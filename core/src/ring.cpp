@@ -64,8 +64,10 @@ struct RingModel::Impl {
     p.tip.position[2] = offsets(1);
     p.tip.frame = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()).toRotationMatrix() * calf_foot_frame();
     if (design.self_weight) p.distributed_force = Eigen::Vector3d(0, 0, design.material.density * section.A * kGravity);
-    // Cold starts ramp theta (and the offsets) in steps of at most 30 deg.
-    p.load_steps = std::max(1, static_cast<int>(std::ceil(std::abs(theta) / deg_to_rad(30.0))));
+    // Cold starts ramp theta (and the offsets) in steps of at most 30 deg
+    // (Example 1) or 10 deg (offsets of the bio knee: tens of mm at 90 deg).
+    const double max_step = offsets.isZero() ? deg_to_rad(30.0) : deg_to_rad(10.0);
+    p.load_steps = std::max(1, static_cast<int>(std::ceil(std::abs(theta) / max_step)));
     return p;
   }
 };
@@ -138,9 +140,9 @@ RingSolution RingModel::solve(double theta, const RingSolution* warm) const {
   return out;
 }
 
-// Continuation: each solve starts from the secant extrapolation of the two
-// previous converged solutions (the previous one alone for the second angle)
-// and reuses the previous Jacobian as a chord Jacobian.
+// Continuation: each solve starts from the quadratic extrapolation of the
+// three previous converged solutions (fewer at the start) and reuses the
+// previous Jacobian as a chord Jacobian.
 std::vector<RingSolution> RingModel::sweep(const std::vector<double>& thetas, const SweepProgress& progress) const {
   std::vector<RingSolution> out;
   out.reserve(thetas.size());
@@ -152,9 +154,19 @@ std::vector<RingSolution> RingModel::sweep(const std::vector<double>& thetas, co
       guess.summary = a.summary;
       guess.unknowns = a.unknowns;
       guess.jacobian = a.jacobian;
-      if (i >= 2 && out[i - 2].unknowns.size() == a.unknowns.size() && a.theta != out[i - 2].theta) {
-        const double t = (thetas[i] - a.theta) / (a.theta - out[i - 2].theta);
-        guess.unknowns += t * (a.unknowns - out[i - 2].unknowns);
+      if (i >= 3) {
+        // Quadratic (Lagrange) extrapolation through the last three solutions.
+        const RingSolution &b = out[i - 2], &c = out[i - 3];
+        const double t = thetas[i], ta = a.theta, tb = b.theta, tc = c.theta;
+        if (ta != tb && tb != tc && ta != tc) {
+          const double la = (t - tb) * (t - tc) / ((ta - tb) * (ta - tc));
+          const double lb = (t - ta) * (t - tc) / ((tb - ta) * (tb - tc));
+          const double lc = (t - ta) * (t - tb) / ((tc - ta) * (tc - tb));
+          guess.unknowns = la * a.unknowns + lb * b.unknowns + lc * c.unknowns;
+        }
+      } else if (i == 2 && a.theta != out[0].theta) {
+        const double t = (thetas[i] - a.theta) / (a.theta - out[0].theta);  // secant
+        guess.unknowns += t * (a.unknowns - out[0].unknowns);
       }
       warm = &guess;
     }

@@ -62,13 +62,13 @@ void RodProblem::validate() const {
   require_finite("distributed_force", distributed_force);
   require_finite("distributed_moment", distributed_moment);
   require_finite("reference_position", reference_position);
-  require_rotation("reference_frame", reference_frame);
   stiffness.validate();
   if (load_steps < 1 || load_steps > 10000)
     throw InvalidInput("load_steps = " + std::to_string(load_steps) + " is out of range [1, 10000]");
   if (!(std::isfinite(reference_length) && reference_length >= 0))
     throw InvalidInput("reference_length = " + format_number(reference_length) + " m must be >= 0 (0 = length)");
   const int held = validate_end("root", root) + validate_end("tip", tip);
+  require_rotation("reference_frame", reference_frame);
   if (held < 6)
     throw InvalidInput("the rod is not held: " + std::to_string(held) +
                        " position/orientation components are prescribed at the two ends, at least 6 are needed");

@@ -304,7 +304,12 @@ class Shooter {
   std::vector<double> s_;
 };
 
-enum class StepResult { Converged, Failed, Singular };
+enum class StepResult { Converged, Failed, Singular, SingularFrame };
+
+std::string singular_frame_message(const PaperSingularity& e, double len) {
+  return "paper formulation singular: T11 = " + format_number(e.T11) + " at s = " + format_number(e.s * len) +
+         " m (bending rotation alpha -> 180 deg, eq. 15 divides by 1 + T11); use formulation quaternion";
+}
 
 // Newton iterations (A.4) at one load factor; x is updated in place. With
 // chord = true the given Jacobian is reused (simplified Newton) while the
@@ -318,11 +323,20 @@ StepResult newton(const Shooter<F>& sh, Eigen::VectorXd& x, double lambda, Shoot
   for (int it = 0;; ++it) {
     const bool refresh = !jac || !chord;
     if (refresh) jac = std::make_shared<ShootingJacobian>();
-    auto res = sh.evaluate(x, lambda, refresh ? jac.get() : nullptr);
-    if (!refresh && res.norm > 0.25 * previous && res.norm >= o.tolerance) {
-      chord = false;  // slow contraction: exact Newton from here on
-      jac = std::make_shared<ShootingJacobian>();
-      res = sh.evaluate(x, lambda, jac.get());
+    typename Shooter<F>::Residual res;
+    try {
+      res = sh.evaluate(x, lambda, refresh ? jac.get() : nullptr);
+      if (refresh) ++sum.jacobian_evaluations;
+      if (!refresh && res.norm > 0.25 * previous && res.norm >= o.tolerance) {
+        chord = false;  // slow contraction: exact Newton from here on
+        jac = std::make_shared<ShootingJacobian>();
+        res = sh.evaluate(x, lambda, jac.get());
+        ++sum.jacobian_evaluations;
+      }
+    } catch (const PaperSingularity& e) {
+      why = singular_frame_message(e, sh.normalized().len) + ", load factor " + format_number(lambda);
+      jac.reset();
+      return StepResult::SingularFrame;
     }
     if (start < 0) start = res.norm;
     sum.residual = res.norm;
@@ -344,7 +358,20 @@ StepResult newton(const Shooter<F>& sh, Eigen::VectorXd& x, double lambda, Shoot
             " (the boundary conditions may not hold the rod)";
       return StepResult::Singular;
     }
-    x += o.alpha * dx;
+    double t = o.alpha;
+    if (o.line_search && (refresh || !chord)) {
+      // Backtracking on the step length while the residual does not fall.
+      for (int halving = 0; halving < 6; ++halving) {
+        double trial = std::numeric_limits<double>::infinity();
+        try {
+          trial = sh.residual_only(Eigen::VectorXd(x + t * dx), lambda);
+        } catch (const PaperSingularity&) {
+        }
+        if (trial < res.norm) break;
+        t *= 0.5;
+      }
+    }
+    x += t * dx;
     previous = res.norm;
     ++sum.iterations;
   }
@@ -370,25 +397,35 @@ Eigen::VectorXd solve_steps(const Shooter<F>& sh, int load_steps, const RodSolve
     }
     jac.reset();
   }
-  Eigen::VectorXd x = sh.undeformed_guess();
-  double lambda = 0, step = 1.0 / load_steps;
+  // Continuation in the load factor: secant predictor from the last two
+  // converged steps, the previous step's Jacobian as the chord Jacobian.
+  Eigen::VectorXd x = sh.undeformed_guess(), x_prev;
+  double lambda = 0, lambda_prev = 0, step = 1.0 / load_steps;
   int halvings = 0;
   while (lambda < 1.0) {
     const double next = std::min(1.0, lambda + step);
     Eigen::VectorXd trial = x;
-    const StepResult r = newton(sh, trial, next, sum, why, jac, false);
+    if (x_prev.size() == x.size()) trial += (next - lambda) / (lambda - lambda_prev) * (x - x_prev);
+    std::shared_ptr<ShootingJacobian> j = jac;
+    const StepResult r = newton(sh, trial, next, sum, why, j, static_cast<bool>(j));
     if (r == StepResult::Converged) {
+      x_prev = x;
+      lambda_prev = lambda;
       x = trial;
       lambda = next;
+      jac = j;
+      ++sum.load_steps;
       continue;
     }
+    jac.reset();
+    x_prev.resize(0);
     if (r == StepResult::Singular) {
       sum.termination = Termination::Singular;
       sum.message = why;
       return x;
     }
     if (++halvings > o.max_halvings) {
-      sum.termination = Termination::NoConvergence;
+      sum.termination = r == StepResult::SingularFrame ? Termination::Singular : Termination::NoConvergence;
       sum.message = why + "; load step halved " + std::to_string(o.max_halvings) +
                     " times (max_halvings), last converged load factor " + format_number(lambda);
       return x;
@@ -413,9 +450,7 @@ RodSolution solve_with(const RodProblem& p, const ShootingOptions& o, const RodS
     sol.unknowns = solve_steps(sh, p.load_steps, req, sum, jac);
   } catch (const PaperSingularity& e) {
     sum.termination = Termination::Singular;
-    sum.message = "paper formulation singular: T11 = " + format_number(e.T11) + " at s = " +
-                  format_number(e.s * n.len) +
-                  " m (bending rotation alpha -> 180 deg, eq. 15 divides by 1 + T11); use formulation quaternion";
+    sum.message = singular_frame_message(e, n.len);
   }
   if (sum.IsSolutionUsable()) {
     jac->formulation = sh.formulation();

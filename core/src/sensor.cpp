@@ -15,6 +15,7 @@ void SensorOptions::validate() const {
   require_in_range("calibration theta_max", theta_max_deg, theta_min_deg + 1e-6, kThetaMaxDeg, "deg");
   require_in_range("calibration step", step_deg, 1e-3, 30, "deg");
   require_in_range("xe_tolerance", xe_tolerance, 1e-15, 1e-3);
+  require_in_range("theta_tolerance", theta_tolerance, 1e-15, 1e-3, "rad");
   require_in_range("max_iterations", max_iterations, 1, 1000);
 }
 
@@ -95,7 +96,11 @@ SensorEstimate Sensor::estimate(double xe) const {
   double f = std::abs(fa) < std::abs(fb) ? fa : fb;
   double theta = std::abs(fa) < std::abs(fb) ? a : b;
   int side = 0;  // Illinois: which end was kept last time
-  while (std::abs(f) > tol && b - a > 1e-13) {
+  // Predicted secant correction |f| / |slope|, rad, the slope from the last
+  // two (unscaled) evaluations.
+  double theta_prev = theta == a ? b : a, f_prev = theta == a ? fb : fa;
+  auto correction = [&] { return std::abs(f) * std::abs(theta - theta_prev) / std::max(std::abs(f - f_prev), 1e-300); };
+  while (std::abs(f) > tol && correction() > p.options.theta_tolerance && b - a > 1e-13) {
     if (e.solves >= p.options.max_iterations)
       throw RingSolveFailed("sensor inversion did not converge for X_e = " + mm(xe) + " after " +
                                std::to_string(e.solves) + " ring solves: |X_e(theta) - X_e| = " + mm(std::abs(f)) +
@@ -107,6 +112,7 @@ SensorEstimate Sensor::estimate(double xe) const {
     if (!sol.summary.IsSolutionUsable())
       throw RingSolveFailed("ring solve failed at theta = " + format_number(rad_to_deg(t)) + " deg: residual " +
                                format_number(sol.summary.residual) + " (" + sol.summary.BriefReport() + ")");
+    theta_prev = theta, f_prev = f;
     f = sol.Xe - xe;
     theta = t;
     if ((f < 0) == (fa < 0)) {

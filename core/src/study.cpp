@@ -14,17 +14,23 @@ void StudySettings::validate() const {
   body.validate();
   std::string error;
   if (!solver.IsValid(&error)) throw InvalidInput(error);
-  require_in_range("theta_step", theta_step_deg, 1e-3, 30, "deg");
+  require_in_range("theta_step", theta_step_deg, 1e-3, 150, "deg");
   require_in_range("threads", threads, 1, 64);
   require_in_range("theta_min", theta_min_deg, kThetaMinDeg, kThetaMaxDeg, "deg");
   require_in_range("theta_max", theta_max_deg, theta_min_deg, kThetaMaxDeg, "deg");
 }
 
-std::vector<double> StudySettings::thetas() const {
+std::vector<double> StudySettings::thetas_deg() const {
   const double n = std::floor((theta_max_deg - theta_min_deg) / theta_step_deg + 1e-9);
   std::vector<double> out;
   for (int i = 0; i <= static_cast<int>(n); ++i)
-    out.push_back(deg_to_rad(std::min(theta_min_deg + i * theta_step_deg, theta_max_deg)));
+    out.push_back(std::min(theta_min_deg + i * theta_step_deg, theta_max_deg));
+  return out;
+}
+
+std::vector<double> StudySettings::thetas() const {
+  std::vector<double> out;
+  for (double d : thetas_deg()) out.push_back(deg_to_rad(d));
   return out;
 }
 
@@ -75,14 +81,6 @@ std::vector<RingSolution> solve_ring_sweep(const RingDesign& design, const std::
   }
   return out;
 }
-
-namespace detail {
-std::vector<double> to_degrees(const std::vector<double>& thetas_rad) {
-  std::vector<double> out;
-  for (double t : thetas_rad) out.push_back(rad_to_deg(t));
-  return out;
-}
-}  // namespace detail
 
 FigureData make_figure(std::string_view id, const StudySettings& settings, const SweepProgress& progress) {
   settings.validate();

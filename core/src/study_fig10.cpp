@@ -19,7 +19,7 @@ Fig10Difference difference(const char* name, double paper, const Fig10Data& d, d
   Fig10Difference r{name, 0, 0, 0, paper};
   double max_diff = 0, max_without = 0;
   for (size_t i = 0; i < d.theta.size(); ++i) {
-    if (rad_to_deg(d.theta[i]) >= kDifferenceLimitDeg - 1e-9) continue;
+    if (d.theta_deg[i] >= kDifferenceLimitDeg - 1e-9) continue;
     max_diff = std::max(max_diff, std::abs(d.with_ring[i].*field - d.without_ring[i].*field));
     max_without = std::max(max_without, std::abs(d.without_ring[i].*field));
   }
@@ -27,11 +27,11 @@ Fig10Difference difference(const char* name, double paper, const Fig10Data& d, d
   r.pointwise_max_pct = std::numeric_limits<double>::quiet_NaN();
   for (size_t i = 0; i < d.theta.size(); ++i) {
     const double without = d.without_ring[i].*field;
-    if (rad_to_deg(d.theta[i]) >= kDifferenceLimitDeg - 1e-9 || std::abs(without) <= 1e-9 * max_without) continue;
+    if (d.theta_deg[i] >= kDifferenceLimitDeg - 1e-9 || std::abs(without) <= 1e-9 * max_without) continue;
     const double pct = 100 * std::abs(d.with_ring[i].*field - without) / std::abs(without);
     if (!(pct <= r.pointwise_max_pct)) {  // also replaces the initial NaN
       r.pointwise_max_pct = pct;
-      r.theta_pointwise_deg = rad_to_deg(d.theta[i]);
+      r.theta_pointwise_deg = d.theta_deg[i];
     }
   }
   return r;
@@ -39,8 +39,8 @@ Fig10Difference difference(const char* name, double paper, const Fig10Data& d, d
 
 Panel force_panel(const Fig10Data& d, const char* title, const char* label, double KneeForces::*field) {
   Panel p{title, "theta (deg)", label, {}};
-  Series with{"with ring", detail::to_degrees(d.theta), {}};
-  Series without{"without ring", detail::to_degrees(d.theta), {}, true};
+  Series with{"with ring", d.theta_deg, {}};
+  Series without{"without ring", d.theta_deg, {}, true};
   for (size_t i = 0; i < d.theta.size(); ++i) {
     with.y.push_back(d.with_ring[i].*field);
     without.y.push_back(d.without_ring[i].*field);
@@ -58,6 +58,7 @@ Fig10Data compute_fig10(const StudySettings& s, const RingDesign& ring, const Sw
   design.knee_geometry = s.knee;
   Fig10Data d;
   d.theta = s.thetas();
+  d.theta_deg = s.thetas_deg();
   const auto sols = solve_ring_sweep(design, d.theta, s.solver, s.formulation, progress);
   for (size_t i = 0; i < d.theta.size(); ++i) {
     d.without_ring.push_back(inverse_dynamics(KneeJoint::Bio, d.theta[i], s.knee, s.body));

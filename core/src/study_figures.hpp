@@ -10,7 +10,4 @@ FigureData make_fig4b(const StudySettings& s);
 FigureData make_fig7(const StudySettings& s);   // study_ring_figures.cpp
 FigureData make_fig9(const StudySettings& s, const SweepProgress& progress);
 
-// theta axis of a figure in degrees.
-std::vector<double> to_degrees(const std::vector<double>& thetas_rad);
-
 }  // namespace kneering::detail

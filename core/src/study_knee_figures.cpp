@@ -11,21 +11,26 @@ namespace {
 
 const char* kThetaLabel = "theta (deg)";
 
-std::vector<KneeKinematics> kinematics(KneeModel model, const StudySettings& s) {
-  std::vector<KneeKinematics> out;
-  for (double t : s.thetas()) out.push_back(knee_kinematics(model, t, s.knee, s.body.omega));
+struct Row {
+  double theta_deg;
+  KneeKinematics k;
+};
+
+std::vector<Row> kinematics(KneeModel model, const StudySettings& s) {
+  std::vector<Row> out;
+  for (double d : s.thetas_deg()) out.push_back({d, knee_kinematics(model, deg_to_rad(d), s.knee, s.body.omega)});
   return out;
 }
 
 // One series of a kinematic quantity, scaled to display units; non-finite
 // points (the ratio where v_slide = 0) are left out.
-Series series_of(const std::string& name, const std::vector<KneeKinematics>& k,
-                 double KneeKinematics::*field, double scale) {
+Series series_of(const std::string& name, const std::vector<Row>& rows, double KneeKinematics::*field,
+                 double scale) {
   Series s{name, {}, {}};
-  for (const KneeKinematics& row : k) {
-    const double y = row.*field * scale;
+  for (const Row& row : rows) {
+    const double y = row.k.*field * scale;
     if (!std::isfinite(y)) continue;
-    s.x.push_back(rad_to_deg(row.theta));
+    s.x.push_back(row.theta_deg);
     s.y.push_back(y);
   }
   return s;

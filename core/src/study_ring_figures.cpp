@@ -55,7 +55,8 @@ FigureData make_fig9(const StudySettings& s, const SweepProgress& progress) {
   const auto sols = solve_ring_sweep(d, thetas, s.solver, s.formulation, progress);
   FigureData f{"fig9", "Calf foot position, Example 2 (steel ring of Table 4 on the bio knee)", {}, {}};
   Panel p{"", "theta (deg)", "calf foot offset (mm)", {}};
-  Series xe{"X_e", to_degrees(thetas), {}}, ye{"Y_e", to_degrees(thetas), {}}, ze{"Z_e", to_degrees(thetas), {}};
+  const std::vector<double> deg = s.thetas_deg();
+  Series xe{"X_e", deg, {}}, ye{"Y_e", deg, {}}, ze{"Z_e", deg, {}};
   for (const RingSolution& sol : sols) {
     xe.y.push_back(m_to_mm(sol.Xe));
     ye.y.push_back(m_to_mm(sol.Ye));
@@ -135,7 +136,7 @@ FigureData make_fig8(const StudySettings& s, const SweepProgress& progress) {
   FigureData f{"fig8", "Normalized twisting moment, Example 1, b/h in {2, 3, 6} x four materials", {}, {}};
   Panel p{"", "theta (deg)", "M_t R / (E I33) (-)", {}};
   for (const Fig8Job& j : jobs) {
-    Series ser{j.material.name + " b/h = " + format_number(j.aspect), detail::to_degrees(thetas), j.mt_norm};
+    Series ser{j.material.name + " b/h = " + format_number(j.aspect), s.thetas_deg(), j.mt_norm};
     ser.dashed = j.aspect == 3.0;
     p.series.push_back(std::move(ser));
   }

@@ -7,3 +7,5 @@ kneering_add_gtest(test_cli_study SOURCES test_cli_study.cpp LIBS kneering_test_
 kneering_add_gtest(test_cli_sensor SOURCES test_cli_sensor.cpp LIBS kneering_test_support nlohmann_json::nlohmann_json LABELS cli)
 kneering_add_gtest(test_cli_knee SOURCES test_cli_knee.cpp LIBS kneering_test_support nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(test_cli_knee kneering-cli)
+kneering_add_gtest(test_cli_rod SOURCES test_cli_rod.cpp LIBS kneering_test_support kneering::core nlohmann_json::nlohmann_json LABELS cli)
+add_dependencies(test_cli_rod kneering-cli)

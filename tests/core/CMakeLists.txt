@@ -5,3 +5,7 @@ kneering_add_gtest(test_knee_kinematics SOURCES test_knee_kinematics.cpp LIBS kn
 kneering_add_gtest(test_knee_dynamics SOURCES test_knee_dynamics.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_study SOURCES test_study.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_sensor SOURCES test_sensor.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_section SOURCES test_section.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_rod_analytic SOURCES test_rod_analytic.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_rod_solver SOURCES test_rod_solver.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_ring SOURCES test_ring.cpp LIBS kneering::core LABELS core)

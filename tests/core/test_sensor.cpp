@@ -39,7 +39,7 @@ TEST(Sensor, RoundTripThetaToXeToThetaOnTheBioKnee) {
     const SensorEstimate e = sensor.estimate(ref.Xe);
     ASSERT_TRUE(e.in_range) << e.message;
     EXPECT_NEAR(e.theta, theta, 1e-7) << deg;
-    EXPECT_LE(std::abs(e.xe_residual), 1e-12 * d.R) << deg;
+    EXPECT_LE(std::abs(e.xe_residual), 1e-10 * d.R) << deg;
     // The forces are (6a-c) with the ring's loads at theta.
     const KneeForces f = inverse_dynamics(KneeJoint::Bio, theta, d.knee_geometry, LegBody{}, ref.calf);
     EXPECT_NEAR(e.forces.f_n, f.f_n, 1e-6 * (1 + std::abs(f.f_n))) << deg;

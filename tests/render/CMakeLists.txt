@@ -1,1 +1,14 @@
-# tests/render
+# tests/render: the headless renderer, through kneering-cli as a user runs it.
+# The PNGs are read back with vtkPNGReader (no GL needed); they stay in
+# ${CMAKE_CURRENT_BINARY_DIR}/out and failures print their paths.
+add_library(kneering_png_image STATIC png_image.cpp)
+target_link_libraries(kneering_png_image PUBLIC VTK::IOImage VTK::CommonDataModel)
+target_compile_definitions(kneering_png_image PRIVATE KNEERING_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
+kneering_warnings(kneering_png_image)
+
+kneering_add_gtest(test_render_cli SOURCES test_render_cli.cpp
+  LIBS kneering_png_image kneering_test_support LABELS render)
+kneering_add_gtest(test_osmesa_routing SOURCES test_osmesa_routing.cpp
+  LIBS kneering_png_image kneering_test_support LABELS render)
+kneering_add_gtest(test_figures_cli SOURCES test_figures_cli.cpp
+  LIBS kneering_png_image kneering_test_support nlohmann_json::nlohmann_json LABELS render)

@@ -18,7 +18,7 @@ class InvalidInput : public std::invalid_argument {
 void require_in_range(const std::string& name, double value, double lo, double hi,
                       const std::string& unit = "");
 
-// Formats a double the way every message prints it (shortest round-trip-ish, %.6g).
+// Formats a double the way every message prints it (%.10g: enough digits to show why a value is out of range).
 std::string format_number(double value);
 
 }  // namespace kneering

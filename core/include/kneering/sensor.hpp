@@ -18,9 +18,11 @@ struct SensorOptions {
   double theta_min_deg = 0.0;    // calibration sweep, [0, 150] deg
   double theta_max_deg = 120.0;  // (theta_min, 150] deg
   double step_deg = 1.0;         // (0, 30] deg
-  // Inversion stop: |X_e(theta) - X_e measured| <= xe_tolerance * R on the
-  // real solver, or the bracket narrower than 1e-13 rad.
+  // Inversion stop, on the real solver: |X_e(theta) - X_e measured| <=
+  // xe_tolerance * R, or the secant's predicted correction |f / f'| <=
+  // theta_tolerance, or the bracket narrower than 1e-13 rad.
   double xe_tolerance = 1e-12;
+  double theta_tolerance = 1e-10;  // rad
   int max_iterations = 60;       // safeguarded secant steps (each one ring solve)
 
   // Throws InvalidInput naming the option, its value and the allowed range.

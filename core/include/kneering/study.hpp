@@ -18,7 +18,7 @@ struct StudySettings {
   KneeGeometry knee;
   LegBody body;
   ShootingOptions solver;
-  double theta_step_deg = 1.0;  // sampling of the theta axis, (0, 30] deg
+  double theta_step_deg = 1.0;  // sampling of the theta axis, [0.001, 150] deg
   int threads = 1;              // fig8: independent sweeps in parallel, [1, 64]
   // Added (backward compatible): the theta axis and the rod equations.
   double theta_min_deg = 0.0;    // [0, 150]
@@ -27,7 +27,9 @@ struct StudySettings {
 
   // Throws InvalidInput naming the field, its value and the allowed range.
   void validate() const;
-  // theta_min, theta_min + step, ..., theta_max (included), in rad.
+  // theta_min, theta_min + step, ..., theta_max (included when on the grid), deg.
+  std::vector<double> thetas_deg() const;
+  // thetas_deg() in rad.
   std::vector<double> thetas() const;
 };
 
@@ -77,6 +79,7 @@ struct Fig10Difference {
 
 struct Fig10Data {
   std::vector<double> theta;           // rad
+  std::vector<double> theta_deg;       // the same angles, deg (the figure's axis)
   std::vector<KneeForces> with_ring, without_ring;
   std::array<Fig10Difference, 3> differences;  // f_n, f_theta, tau_a
 };

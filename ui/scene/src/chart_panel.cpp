@@ -61,6 +61,9 @@ void PanelChart::SetEqualAxes(bool on, const double b[4]) {
 }
 
 bool PanelChart::Paint(vtkContext2D* painter) {
+  // vtkChartMatrix puts the axes on the cell's edges; keep the axis labels,
+  // titles and the outside legend inside the cell instead.
+  SetLayoutStrategy(vtkChart::FILL_RECT);
   const double w = this->Point2[0] - this->Point1[0], h = this->Point2[1] - this->Point1[1];
   if (equal_ && w > 10 && h > 10) {
     double x0 = bounds_[0], x1 = bounds_[1], y0 = bounds_[2], y1 = bounds_[3];

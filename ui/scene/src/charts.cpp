@@ -7,6 +7,8 @@
 #include <vtkVector.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "chart_panel.hpp"
 
@@ -31,9 +33,18 @@ void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyl
   const int bottom = static_cast<int>(std::lround((0.6 + 1.5 * static_cast<double>(fig.notes.size())) * frame->note_size));
   matrix->SetBorders(static_cast<int>(10 * fs), bottom, static_cast<int>(10 * fs), top);
   matrix->SetGutter(vtkVector2f(static_cast<float>(30 * fs), static_cast<float>(30 * fs)));
+  // Panels with the same series names share one legend, on the last panel.
+  auto names = [](const Panel& p) {
+    std::vector<std::string> v;
+    for (const Series& s : p.series) v.push_back(s.name);
+    return v;
+  };
+  bool shared = fig.panels.size() > 1;
+  for (const Panel& p : fig.panels) shared = shared && names(p) == names(fig.panels.front());
   for (int i = 0; i < static_cast<int>(fig.panels.size()); ++i) {
     auto chart = vtkSmartPointer<detail::PanelChart>::New();
     detail::fill_chart(chart, fig.panels[static_cast<size_t>(i)], style);
+    if (shared && i + 1 < static_cast<int>(fig.panels.size())) chart->SetShowLegend(false);
     chart->panel_index = i;
     matrix->SetChart(vtkVector2i(i % cols, rows - 1 - i / cols), chart);  // (0, 0) is bottom-left
   }

@@ -105,21 +105,21 @@ Props build_knee(const SceneInput& in, double font_scale) {
   props.push_back(make_actor(make_sphere(sp.at(iptc), 1.5), kIptc));
   char buf[64];
   std::snprintf(buf, sizeof buf, "IPTC (x_C = %.1f mm)", x_c);
-  props.push_back(make_label(buf, sp.at(iptc + 8 * er), kIptc, font));
+  props.push_back(make_label(buf, sp.at(iptc + 8 * er + 4 * et), kIptc, font));
 
   // Femur and tibia axes.
   props.push_back(make_actor(make_lines(dash_polyline({sp.at(0, 0), sp.at(-95, 0)}, 6, 3)), kAxis, 1.0, 2.0));
   props.push_back(make_label("femur", sp.at(-95, 4), kAxis, font));
   const Eigen::Vector2d tib0 = 0.5 * (C + iptc) + 6 * er;
-  props.push_back(make_actor(make_lines(dash_polyline({sp.at(tib0), sp.at(tib0 + 95 * er)}, 6, 3)), kAxis, 1.0, 2.0));
-  props.push_back(make_label("tibia", sp.at(tib0 + 95 * er), kAxis, font));
+  props.push_back(make_actor(make_lines(dash_polyline({sp.at(tib0), sp.at(tib0 + 70 * er)}, 6, 3)), kAxis, 1.0, 2.0));
+  props.push_back(make_label("tibia", sp.at(tib0 + 70 * er), kAxis, font));
 
   // Polar frame at C_i (4): e_r points to the mass centre O at r = r0 + h.
   const double r_mm = m_to_mm(LegBody{}.r0) + (in.knee_model == KneeModel::RollingSliding ? m_to_mm(model3_h(th, g.a)) : 0.0);
-  props.push_back(make_actor(make_arrow(sp.at(ci), sp.at(ci + 30 * er), 5), kFrame));
+  props.push_back(make_actor(make_arrow(sp.at(ci), sp.at(ci + 42 * er), 5), kFrame));
   props.push_back(make_actor(make_arrow(sp.at(ci), sp.at(ci + 22 * et), 5), kFrame));
-  std::snprintf(buf, sizeof buf, "e_r (to O, r = %.0f mm)", r_mm);
-  props.push_back(make_label(buf, sp.at(ci + 31 * er), kFrame, font));
+  (void)r_mm;  // r is in the overlay text (build_overlay)
+  props.push_back(make_label("e_r (to O)", sp.at(ci + 43 * er), kFrame, font));
   props.push_back(make_label("e_theta", sp.at(ci + 23 * et), kFrame, font));
   props.push_back(make_label("C_i", sp.at(ci - Eigen::Vector2d(6, 6)), kFrame, font));
   return props;

@@ -20,6 +20,7 @@ double sagittal_plane_x_mm(const RingDesign& d);
 
 struct RingLayer {
   vtkSmartPointer<vtkActor> strip;  // the deformed ring, for picking
+  vtkSmartPointer<vtkProp> thigh_label;  // hidden in the side view (it covers the calf foot's)
   Props props;
 };
 // Deformed strip (coloured by field if given), ghost, feet, prismatic slide, X_e.
@@ -27,8 +28,10 @@ RingLayer build_ring(const SceneInput& in, const SceneOptions& opt, const FieldV
                      double font_scale);
 // Condyle, plateau, contact C, IPTC, polar frame at C_i, femur and tibia axes.
 Props build_knee(const SceneInput& in, double font_scale);
-// Thigh-frame axes and a scale bar in mm.
+// Thigh-frame axes at the origin.
 Props build_axes(const SceneInput& in, double font_scale);
+// A 50 mm scale bar along thigh axis `axis` (0 = X, 1 = Y), below the ring.
+Props build_scale_bar(const SceneInput& in, double font_scale, int axis);
 // Text overlay (theta, material, section, knee, X_e, M_t, status) and colour bar.
 Props build_overlay(const SceneInput& in, const SceneOptions& opt, const FieldValues* field,
                     double font_scale);

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <string>
 
+#include "kneering/knee_kinematics.hpp"
 #include "kneering/units.hpp"
 #include "layers.hpp"
 #include "vtk_helpers.hpp"
@@ -40,25 +41,34 @@ std::string knee_name(KneeModel m) {
 
 }  // namespace
 
-Props build_axes(const SceneInput& in, double font_scale) {
+Props build_axes(const SceneInput& /*in*/, double font_scale) {
   Props props;
   const int font = static_cast<int>(std::lround(14 * font_scale));
   const Rgb c[3] = {{0.80, 0.15, 0.15}, {0.15, 0.60, 0.20}, {0.15, 0.30, 0.80}};
-  const char* names[3] = {"X (flexion axis)", "Y (femur)", "Z (gravity)"};
+  const char* names[3] = {"X", "Y", "Z"};
   for (int i = 0; i < 3; ++i) {
     const Vec3 tip = 22.0 * Vec3::Unit(i);
     props.push_back(make_actor(make_arrow(Vec3::Zero(), tip, 5), c[i]));
     props.push_back(make_label(names[i], tip, c[i], font));
   }
-  // Scale bar: 50 mm along X below the flexion axis (+Z), ticks every 10 mm.
+  return props;
+}
+
+Props build_scale_bar(const SceneInput& in, double font_scale, int axis) {
+  // 50 mm along X (or Y) below the flexion axis (+Z), ticks every 10 mm.
+  const int font = static_cast<int>(std::lround(14 * font_scale));
   const double z = 0.55 * m_to_mm(in.design.R);
-  std::vector<std::vector<Vec3>> bar = {{Vec3(0, 0, z), Vec3(50, 0, z)}};
+  const Vec3 u = Vec3::Unit(axis), t(0, 0, 1);
+  const Vec3 o = axis == 0 ? Vec3(0, 0, z) : Vec3(0, -30, z);
+  const Vec3 u2 = axis == 0 ? u : Vec3(-u);  // side view: away from the tibia
+  std::vector<std::vector<Vec3>> bar = {{o, Vec3(o + 50 * u2)}};
   for (int k = 0; k <= 5; ++k) {
-    const double t = (k % 5 == 0) ? 3.0 : 1.8;
-    bar.push_back({Vec3(10.0 * k, 0, z - t), Vec3(10.0 * k, 0, z + t)});
+    const double len = (k % 5 == 0) ? 3.0 : 1.8;
+    bar.push_back({Vec3(o + 10.0 * k * u2 - len * t), Vec3(o + 10.0 * k * u2 + len * t)});
   }
+  Props props;
   props.push_back(make_actor(make_lines(bar), kText, 1.0, 2.5));
-  props.push_back(make_label("50 mm", Vec3(18, 0, z + 9), kText, font));
+  props.push_back(make_label("50 mm", Vec3(o + 18 * u2 + 9 * t), kText, font));
   return props;
 }
 
@@ -72,14 +82,17 @@ Props build_overlay(const SceneInput& in, const SceneOptions& opt, const FieldVa
                 "theta = %.1f deg\n"
                 "material %s  (E %.4g GPa, nu %.3g)\n"
                 "b/h = %.3g  (b %.3g mm, h %.3g mm%s), R %.4g mm\n"
-                "knee drawn: %s; ring on the %s knee, offsets %s\n"
+                "knee drawn: %s (mass centre at r = %.1f mm); ring on the %s knee, offsets %s\n"
                 "X_e = %+.4f mm   Y_e = %+.3f mm   Z_e = %+.3f mm\n"
                 "M_t = %+.5g N mm   (M_t R / E I33 = %+.4g)\n"
-                "solver: %s",
+                "solver: %s\n"
+                "axes: X flexion axis, Y femur (e1), Z gravity (e2); knee plane at X = R",
                 rad_to_deg(in.theta), d.material.name.c_str(), d.material.E * 1e-9, d.material.nu, d.b / d.h,
                 m_to_mm(d.b), m_to_mm(d.h),
                 opt.thickness_exaggeration != 1.0 ? (", drawn x" + std::to_string(std::lround(opt.thickness_exaggeration))).c_str() : "",
-                m_to_mm(d.R), knee_name(in.knee_model).c_str(), d.knee == KneeJoint::Bio ? "bio (Model 3)" : "pin",
+                m_to_mm(d.R), knee_name(in.knee_model).c_str(),
+                m_to_mm(LegBody{}.r0) + (in.knee_model == KneeModel::RollingSliding ? m_to_mm(model3_h(in.theta, d.knee_geometry.a)) : 0.0),
+                d.knee == KneeJoint::Bio ? "bio (Model 3)" : "pin",
                 std::string(to_string(d.offsets)).c_str(), m_to_mm(r.Xe), m_to_mm(r.Ye), m_to_mm(r.Ze),
                 r.Mt * 1e3, r.Mt_norm,
                 in.status.empty() ? r.summary.BriefReport().c_str() : in.status.c_str());

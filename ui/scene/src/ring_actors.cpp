@@ -51,7 +51,9 @@ RingLayer build_ring(const SceneInput& in, const SceneOptions& opt, const FieldV
   if (st.size() >= 2) {
     auto pd = make_strip(st, b, h, field ? field->values : std::vector<double>{});
     layer.strip = make_actor(pd, kRingColor);
-    layer.strip->GetProperty()->SetSpecular(0.25);
+    layer.strip->GetProperty()->SetAmbient(0.35);  // keeps the colour readable at grazing angles
+    layer.strip->GetProperty()->SetDiffuse(0.75);
+    layer.strip->GetProperty()->SetSpecular(0.2);
     layer.strip->GetProperty()->SetSpecularPower(30);
     if (field) {
       auto* mapper = vtkPolyDataMapper::SafeDownCast(layer.strip->GetMapper());
@@ -78,7 +80,8 @@ RingLayer build_ring(const SceneInput& in, const SceneOptions& opt, const FieldV
   const Vec3 size(block, b + 3.0, block);
   add(layer.props, make_actor(make_box(root.p - 0.5 * block * root.frame.col(0), root.frame, size), kFootColor));
   add(layer.props, make_actor(make_box(tip.p + 0.5 * block * tip.frame.col(0), tip.frame, size), kFootColor));
-  add(layer.props, make_label("thigh foot (clamped)", root.p + Vec3(-4, 0, 1.2 * block), kTextColor, font));
+  layer.thigh_label = make_label("thigh foot (clamped)", root.p + Vec3(-4, 0, 1.2 * block), kTextColor, font);
+  add(layer.props, layer.thigh_label);
 
   // Prismatic slide of the calf foot: a rail along X through the foot, a tick
   // at the undeformed position X = 2R, and the reading X_e.

@@ -22,9 +22,23 @@ using detail::Vec3;
 struct Scene::Impl {
   vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
   vtkSmartPointer<vtkActor> strip;
+  vtkSmartPointer<vtkProp> thigh_label;
   vtkSmartPointer<vtkCellPicker> picker = vtkSmartPointer<vtkCellPicker>::New();
   std::vector<RodSample> shape;
   bool camera_placed = false;
+  // The scale bar lies across the view: rebuilt by set_camera.
+  std::optional<SceneInput> scale_input;
+  double font_scale = 1;
+  detail::Props scale_bar;
+  int scale_axis = 0;
+  void place_scale_bar(int axis) {
+    for (const auto& p : scale_bar) renderer->RemoveViewProp(p);
+    scale_bar.clear();
+    scale_axis = axis;
+    if (!scale_input) return;
+    scale_bar = detail::build_scale_bar(*scale_input, font_scale, axis);
+    for (const auto& p : scale_bar) renderer->AddViewProp(p);
+  }
 };
 
 Scene::Scene() : impl_(std::make_unique<Impl>()) {
@@ -59,10 +73,19 @@ void Scene::update(const SceneInput& in, const SceneOptions& opt) {
   detail::RingLayer ring = detail::build_ring(in, opt, f, opt.font_scale);
   add_all(ring.props);
   if (opt.show_knee) add_all(detail::build_knee(in, opt.font_scale));
-  if (opt.show_axes) add_all(detail::build_axes(in, opt.font_scale));
+  impl_->scale_bar.clear();
+  impl_->scale_input.reset();
+  if (opt.show_axes) {
+    add_all(detail::build_axes(in, opt.font_scale));
+    impl_->scale_input = in;
+    impl_->scale_input->ring.shape.clear();
+    impl_->font_scale = opt.font_scale;
+    impl_->place_scale_bar(impl_->scale_axis);
+  }
   if (opt.show_overlay) add_all(detail::build_overlay(in, opt, f, opt.font_scale));
 
   impl_->strip = ring.strip;
+  impl_->thigh_label = ring.thigh_label;
   if (ring.strip) impl_->picker->AddPickList(ring.strip);
   impl_->shape = in.ring.shape;
   if (!impl_->camera_placed) set_camera(CameraPreset::Iso);
@@ -79,6 +102,8 @@ void Scene::set_camera(CameraPreset preset) {
     case CameraPreset::Top: dir = Vec3(0, 0, -1); up = Vec3(0, -1, 0); break;  // from anterior
   }
   dir.normalize();
+  impl_->place_scale_bar(preset == CameraPreset::Side ? 1 : 0);
+  if (impl_->thigh_label) impl_->thigh_label->SetVisibility(preset != CameraPreset::Side);
   double bounds[6];
   impl_->renderer->ComputeVisiblePropBounds(bounds);
   Vec3 c(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));

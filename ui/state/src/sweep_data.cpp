@@ -87,7 +87,7 @@ FigureData sweep_figure(const SweepData& d) {
   const std::string x = "theta (deg)";
   FigureData f;
   f.id = "gui-sweep";
-  f.title = "Sweep of the current design";
+  f.title = "Sweep of the current design (solid: with the ring, dashed: without)";
   f.panels.push_back({"Twisting moment", x, "M_t (N mm)", {series("M_t", xr, d.Mt_Nmm)}, false});
   f.panels.push_back({"Calf foot slide", x, "X_e (mm)", {series("X_e", xr, d.Xe_mm)}, false});
   f.panels.push_back({"Contact position", x, "contact (mm)",
@@ -102,6 +102,10 @@ FigureData sweep_figure(const SweepData& d) {
   f.panels.push_back(with_without("Normal force", "f_n (N)", d.f_n_ring, d.f_n_free));
   f.panels.push_back(with_without("Tangential force", "f_theta (N)", d.f_theta_ring, d.f_theta_free));
   f.panels.push_back(with_without("Actuator torque", "tau_a (N m)", d.tau_a_ring, d.tau_a_free));
+  // A series of fewer than 2 points cannot be drawn as a line (a sweep that
+  // failed at once): leave it out rather than hand the charts an empty line.
+  for (Panel& p : f.panels)
+    std::erase_if(p.series, [](const Series& s) { return s.x.size() < 2; });
   if (!d.message.empty()) f.notes.push_back(d.message);
   return f;
 }

@@ -168,12 +168,12 @@ QWidget* ControlsPanel::knee_group() {
   const QString coupling = tr("The ring couples to Model 3 (bio-joint offsets (9)) when Model 3 is chosen, "
                               "and to the pin joint otherwise; Models 1 and 2 change the drawn knee and "
                               "its contact point only.");
-  knee_ = combo({{tr("pin joint"), "pin"}, {tr("Model 1 (two circles)"), "1"}, {tr("Model 2 (rolling)"), "2"},
-                 {tr("Model 3 (rolling + sliding)"), "3"}},
+  knee_ = combo({{tr("pin joint"), "pin"}, {tr("Model 1: two circles"), "1"}, {tr("Model 2: rolling"), "2"},
+                 {tr("Model 3: roll + slide"), "3"}},
                 tr("Knee model. ") + coupling);
-  offsets_ = combo({{tr("paper (9)"), "paper"}, {tr("kinematic h·e_r + s·e_θ"), "kinematic"}, {tr("none"), "none"}},
+  offsets_ = combo({{tr("paper (9)"), "paper"}, {tr("kinematic"), "kinematic"}, {tr("none"), "none"}},
                    tr("Calf foot offsets (Y_e, Z_e) with Model 3: the paper's (9), the full kinematic "
-                      "displacement, or none (pin)"));
+                      "displacement h·e_r + s_slide·e_θ, or none (pin)"));
   torsion_ = combo({{tr("Saint-Venant"), "saint-venant"}, {tr("polar I22 + I33"), "polar"}},
                    tr("Torsion constant J of the rectangular section"));
   self_weight_ = new QCheckBox(tr("ring self-weight"));
@@ -221,10 +221,10 @@ QWidget* ControlsPanel::solver_group() {
   auto* g = new QGroupBox(tr("Solver"));
   g->setCheckable(false);
   auto* form = new QFormLayout(g);
-  formulation_ = combo({{tr("quaternion (global p, q, n, m)"), "quaternion"}, {tr("paper (13 variables)"), "paper"}},
-                       tr("Rod equations: the singularity-free quaternion form or the paper's (13)-(18)"));
-  jacobian_ = combo({{tr("variational (exact)"), "variational"}, {tr("finite differences"), "fd"}},
-                    tr("How the Newton matrix DC is built (A.3)"));
+  formulation_ = combo({{tr("quaternion"), "quaternion"}, {tr("paper (13)"), "paper"}},
+                       tr("Rod equations: the singularity-free form (global position, unit quaternion, n, m) or the paper's 13 variables (13)-(18)"));
+  jacobian_ = combo({{tr("variational"), "variational"}, {tr("finite diff."), "fd"}},
+                    tr("How the Newton matrix DC is built (A.3): exact from the variational equations, or by finite differences"));
   nodes_ = ispin(2, 200, tr("Multiple-shooting nodes m [2, 200]"));
   steps_ = ispin(1, 10000, tr("RK4 steps per segment [1, 10000]"));
   tolerance_exp_ = ispin(2, 15, tr("Newton stops when ||C||∞ < 10^-N (normalized units)"));
@@ -285,7 +285,8 @@ DesignState ControlsPanel::state() const {
                                                                    : JacobianKind::Variational;
   s.solver.nodes = nodes_->value();
   s.solver.steps_per_segment = steps_->value();
-  s.solver.tolerance = std::pow(10.0, -tolerance_exp_->value());
+  // Parsed from text so that 1e-9 is the same double as the literal 1e-9.
+  s.solver.tolerance = QStringLiteral("1e-%1").arg(tolerance_exp_->value()).toDouble();
   s.solver.max_iterations = max_iter_->value();
   s.view.color = color_->currentData().toString().toStdString();
   s.view.camera = camera_->currentData().toString().toStdString();

@@ -10,6 +10,9 @@
 #include <QScrollArea>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabBar>
+#include <QVBoxLayout>
+#include <algorithm>
 #include <QTimer>
 #include <QToolButton>
 
@@ -25,12 +28,12 @@ namespace {
 constexpr int kSweepDebounceMs = 250;    // a sweep starts when the design has been still this long
 constexpr int kMarkerIntervalMs = 100;   // plot marker redraws at most 10 per second
 constexpr int kProgressAfterMs = 1000;   // show the progress bar only for sweeps longer than this
+constexpr double kSceneFontScale = 0.75; // scene labels are sized for 1600 x 1000 images; the view is ~600 px
 }  // namespace
 
 MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
     : QMainWindow(parent), options_(options), worker_(new SolveWorker) {
   setWindowTitle(tr("kneering — bio-joint knee and compliant ring sensor"));
-  setWindowIcon(QIcon(QStringLiteral(":/kneering/kneering.svg")));
   view_ = new RingView;
   view_->setObjectName("ring_view");
   setCentralWidget(view_);
@@ -89,6 +92,7 @@ void MainWindow::build_docks() {
   rscroll->setWidget(readouts_);
   rscroll->setWidgetResizable(true);
   rscroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  rscroll->setMinimumWidth(readouts_->sizeHint().width() + 20);
   auto* right = new QDockWidget(tr("Readouts"), this);
   right->setObjectName("dock_readouts");
   right->setWidget(rscroll);
@@ -97,10 +101,29 @@ void MainWindow::build_docks() {
 
   plots_ = new PlotsView;
   plots_->setObjectName("plots_view");
-  plots_->setMinimumHeight(220);
-  auto* bottom = new QDockWidget(tr("Sweep 0–120°"), this);
+  plots_->setMinimumHeight(200);
+  plot_tabs_ = new QTabBar;
+  plot_tabs_->setObjectName("plot_tabs");
+  plot_tabs_->setDrawBase(false);
+  // Panels of state::sweep_figure: 0 M_t, 1 X_e, 2 contact, 3 f_n, 4 f_theta, 5 tau_a.
+  plot_tabs_->addTab(tr("Ring: M_t, X_e, contact"));
+  plot_tabs_->addTab(tr("Knee loads: f_n, f_θ, τ_a"));
+  plot_tabs_->addTab(tr("All six"));
+  plot_tabs_->setToolTip(tr("Which plots of the sweep to show"));
+  connect(plot_tabs_, &QTabBar::currentChanged, this, [this](int tab) {
+    static const std::vector<int> groups[] = {{0, 1, 2}, {3, 4, 5}, {}};
+    plots_->set_visible_panels(groups[std::clamp(tab, 0, 2)]);
+  });
+  plots_->set_visible_panels({0, 1, 2});
+  auto* plots_box = new QWidget;
+  auto* plots_layout = new QVBoxLayout(plots_box);
+  plots_layout->setContentsMargins(0, 0, 0, 0);
+  plots_layout->setSpacing(0);
+  plots_layout->addWidget(plot_tabs_);
+  plots_layout->addWidget(plots_, 1);
+  auto* bottom = new QDockWidget(tr("Plots"), this);
   bottom->setObjectName("dock_plots");
-  bottom->setWidget(plots_);
+  bottom->setWidget(plots_box);
   bottom->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::BottomDockWidgetArea, bottom);
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
@@ -181,6 +204,8 @@ void MainWindow::show_scene() {
   opt.thickness_exaggeration = state_.view.thickness_scale;
   opt.show_ghost = state_.view.show_ghost;
   opt.show_knee = state_.view.show_knee;
+  opt.show_overlay = false;  // the readouts panel shows these numbers
+  opt.font_scale = kSceneFontScale;
   view_->show_input(in, opt);
   frames_at_result_ = view_->framesRendered();
 }
@@ -220,7 +245,7 @@ void MainWindow::on_sweep_finished(SweepDataPtr d, const QString& error) {
 bool MainWindow::idle() const {
   const bool solved = last_result_ && last_result_->id == last_request_ && !worker_->busy();
   const bool drawn = !last_good_ || !view_->isVisible() || view_->framesRendered() > frames_at_result_;
-  return solved && drawn && !sweeper_->running() && !sweep_timer_->isActive();
+  return solved && drawn && !sweeper_->running() && !sweep_timer_->isActive() && !marker_timer_->isActive();
 }
 
 bool MainWindow::wait_until_idle(int timeout_ms) {

@@ -9,6 +9,10 @@
 
 namespace kneering::widgets {
 
+namespace {
+constexpr double kFontScale = 0.7;  // the charts' fonts are sized for 1600 px images; the dock is ~650 px
+}
+
 struct PlotsView::Impl {
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkContextActor> actor;
@@ -37,11 +41,22 @@ void PlotsView::set_marker(double theta_deg) {
   if (fig_) rebuild();
 }
 
+void PlotsView::set_visible_panels(std::vector<int> panels) {
+  visible_ = std::move(panels);
+  if (fig_) rebuild();
+}
+
 void PlotsView::rebuild() {
   scene::ChartStyle style;
   style.marker_x = marker_;
-  style.font_scale = 0.8;
-  scene::build_figure(impl_->actor->GetScene(), *fig_, style);
+  style.font_scale = kFontScale;
+  FigureData shown = *fig_;
+  if (!visible_.empty()) {
+    shown.panels.clear();
+    for (int i : visible_)
+      if (i >= 0 && i < static_cast<int>(fig_->panels.size())) shown.panels.push_back(fig_->panels[std::size_t(i)]);
+  }
+  scene::build_figure(impl_->actor->GetScene(), shown, style);
   update();
 }
 

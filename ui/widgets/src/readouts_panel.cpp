@@ -5,15 +5,22 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 #include "kneering/units.hpp"
 
 namespace kneering::widgets {
 
 namespace {
+// Fixed decimals: solver noise (1e-21 mm) reads as 0, not as a number.
+QString fixed(double v, int decimals) {
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0;  // no "-0.000"
+  return QString::number(v, 'f', decimals);
+}
 QString num(double v, int precision = 5) { return QString::number(v, 'g', precision); }
-QString vec(const Eigen::Vector3d& v, double scale, int precision = 4) {
-  return QStringLiteral("(%1, %2, %3)").arg(num(v.x() * scale, precision), num(v.y() * scale, precision),
-                                            num(v.z() * scale, precision));
+QString vec(const Eigen::Vector3d& v, double scale, int decimals) {
+  return QStringLiteral("(%1, %2, %3)").arg(fixed(v.x() * scale, decimals), fixed(v.y() * scale, decimals),
+                                            fixed(v.z() * scale, decimals));
 }
 QGridLayout* group(QVBoxLayout* into, const QString& title) {
   auto* g = new QGroupBox(title);
@@ -55,9 +62,6 @@ ReadoutsPanel::ReadoutsPanel(QWidget* parent) : QWidget(parent) {
   add(solver, 1, "iterations", tr("iterations"), tr("Newton iterations of this solve"));
   add(solver, 2, "residual", tr("residual"), tr("Final ||C||∞, normalized units"));
   add(solver, 3, "time", tr("time"), tr("Wall time of the solve and the dynamics, ms"));
-  status_ = new QLabel;
-  status_->setWordWrap(true);
-  solver->addWidget(status_, 4, 0, 1, 3);
 
   QGridLayout* pick = group(layout, tr("Picked point (click the ring)"));
   add(pick, 0, "pick_s", tr("s"), tr("Arc length from the thigh foot, mm"));
@@ -80,6 +84,9 @@ QLabel* ReadoutsPanel::add(QGridLayout* grid, int row, const QString& key, const
   value->setTextInteractionFlags(Qt::TextSelectableByMouse);
   value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   const bool wide = col == 1 && !key.endsWith("_free");
+  static const QStringList vectors{"nL", "mL", "pick_p", "pick_n", "pick_m", "pick_k"};
+  if (vectors.contains(key))  // room for three numbers, so that the dock does not clip them
+    value->setMinimumWidth(value->fontMetrics().horizontalAdvance(QStringLiteral("(-888.88, -888.88, -888.88) N·mm")));
   grid->addWidget(value, row, col, 1, wide ? 2 : 1);
   values_[key] = value;
   return value;
@@ -93,44 +100,44 @@ QString ReadoutsPanel::text(const QString& key) const {
 void ReadoutsPanel::show_result(const SolveResult& r) {
   const RingSolution& s = r.ring;
   auto set = [this](const char* key, const QString& t) { values_[key]->setText(t); };
-  set("Xe", num(m_to_mm(s.Xe)) + " mm");
-  set("Ye", num(m_to_mm(s.Ye)) + " mm");
-  set("Ze", num(m_to_mm(s.Ze)) + " mm");
-  set("Mt", num(s.Mt * 1e3) + " N·mm");
+  set("Xe", fixed(m_to_mm(s.Xe), 4) + " mm");
+  set("Ye", fixed(m_to_mm(s.Ye), 4) + " mm");
+  set("Ze", fixed(m_to_mm(s.Ze), 4) + " mm");
+  set("Mt", fixed(s.Mt * 1e3, 3) + " N·mm");
   set("Mt_norm", num(s.Mt_norm));
-  set("nL", vec(s.force_L, 1.0) + " N");
-  set("mL", vec(s.moment_L, 1e3) + " N·mm");
-  set("f_n_free", num(r.without_ring.f_n) + " N");
-  set("f_n_ring", num(r.with_ring.f_n) + " N");
-  set("f_theta_free", num(r.without_ring.f_theta) + " N");
-  set("f_theta_ring", num(r.with_ring.f_theta) + " N");
-  set("tau_a_free", num(r.without_ring.tau_a) + " N·m");
-  set("tau_a_ring", num(r.with_ring.tau_a) + " N·m");
-  set("contact", num(m_to_mm(r.knee.contact)) + " mm");
-  set("h_slide", num(m_to_mm(r.knee.h), 4) + ", " + num(m_to_mm(r.knee.s_slide), 4) + " mm");
+  set("nL", vec(s.force_L, 1.0, 3) + " N");
+  set("mL", vec(s.moment_L, 1e3, 2) + " N·mm");
+  set("f_n_free", fixed(r.without_ring.f_n, 3) + " N");
+  set("f_n_ring", fixed(r.with_ring.f_n, 3) + " N");
+  set("f_theta_free", fixed(r.without_ring.f_theta, 3) + " N");
+  set("f_theta_ring", fixed(r.with_ring.f_theta, 3) + " N");
+  set("tau_a_free", fixed(r.without_ring.tau_a, 4) + " N·m");
+  set("tau_a_ring", fixed(r.with_ring.tau_a, 4) + " N·m");
+  set("contact", fixed(m_to_mm(r.knee.contact), 3) + " mm");
+  set("h_slide", fixed(m_to_mm(r.knee.h), 3) + ", " + fixed(m_to_mm(r.knee.s_slide), 3) + " mm");
   set("status", s.summary.IsSolutionUsable() ? tr("converged") : tr("not converged"));
+  values_["status"]->setToolTip(QString::fromStdString(s.summary.BriefReport()));
+  values_["status"]->setStyleSheet({});
   set("iterations", QString::number(s.summary.iterations));
   set("residual", num(s.summary.residual, 3));
-  set("time", num(r.wall_time_s * 1e3, 3) + " ms");
-  status_->setText(QString::fromStdString(s.summary.BriefReport()));
-  status_->setStyleSheet({});
+  set("time", fixed(r.wall_time_s * 1e3, 2) + " ms");
   for (QLabel* l : values_) l->setEnabled(true);
 }
 
 void ReadoutsPanel::show_failure(const QString& message) {
   for (QLabel* l : values_) l->setEnabled(false);  // greyed: the last good state
   values_["status"]->setEnabled(true);
-  values_["status"]->setText(tr("failed (showing last good)"));
-  status_->setText(message);
-  status_->setStyleSheet(QStringLiteral("color: #b00020"));
+  values_["status"]->setText(tr("failed: showing last good"));
+  values_["status"]->setToolTip(message);
+  values_["status"]->setStyleSheet(QStringLiteral("color: #b00020"));
 }
 
 void ReadoutsPanel::show_pick(const scene::RingPick& p) {
-  values_["pick_s"]->setText(num(m_to_mm(p.s)) + " mm");
-  values_["pick_p"]->setText(vec(p.sample.position, 1e3) + " mm");
-  values_["pick_n"]->setText(vec(p.sample.force, 1.0) + " N");
-  values_["pick_m"]->setText(vec(p.sample.moment, 1e3) + " N·mm");
-  values_["pick_k"]->setText(vec(p.sample.curvature, 1.0) + " 1/m");
+  values_["pick_s"]->setText(fixed(m_to_mm(p.s), 2) + " mm");
+  values_["pick_p"]->setText(vec(p.sample.position, 1e3, 2) + " mm");
+  values_["pick_n"]->setText(vec(p.sample.force, 1.0, 3) + " N");
+  values_["pick_m"]->setText(vec(p.sample.moment, 1e3, 2) + " N·mm");
+  values_["pick_k"]->setText(vec(p.sample.curvature, 1.0, 3) + " 1/m");
 }
 
 }  // namespace kneering::widgets

@@ -4,6 +4,12 @@
 
 namespace kneering::widgets {
 
+namespace {
+// The scene draws in millimetres (ui/scene/src/scene.cpp scales positions by
+// 1e3); RingView's API is SI like the core.
+constexpr double kSceneUnitsPerMetre = 1e3;
+}  // namespace
+
 RingView::RingView(QWidget* parent) : VtkGlWidget(parent) {
   addRenderer(scene_.renderer());
   setToolTip(tr("Left drag: orbit · middle drag or Shift+left: pan · wheel or right drag: zoom · "
@@ -35,7 +41,8 @@ void RingView::reset_view() { set_camera(preset_); }
 
 QPointF RingView::project(const Eigen::Vector3d& world) const {
   vtkRenderer* r = const_cast<scene::Scene&>(scene_).renderer();
-  r->SetWorldPoint(world.x(), world.y(), world.z(), 1.0);
+  const Eigen::Vector3d p = world * kSceneUnitsPerMetre;
+  r->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
   r->WorldToDisplay();
   double d[3];
   r->GetDisplayPoint(d);

@@ -3,15 +3,30 @@
 #include <QMetaObject>
 #include <QMutexLocker>
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "kneering/errors.hpp"
 
 namespace kneering::widgets {
 
 namespace {
-constexpr std::size_t kMaxCached = 512;  // converged solutions kept for warm starts
+constexpr std::size_t kMaxCached = 512;        // converged solutions kept for warm starts
+constexpr double kContinuationStepDeg = 5.0;   // fallback path from theta = 0 when a direct solve fails
+
+// Fallback when the direct (warm or cold) solve failed: continuation from
+// theta = 0 to theta in steps of at most kContinuationStepDeg.
+RingSolution solve_by_continuation(const RingModel& model, double theta, std::vector<RingSolution>* path) {
+  const int n = std::max(1, static_cast<int>(std::ceil(rad_to_deg(theta) / kContinuationStepDeg)));
+  std::vector<double> thetas;
+  for (int i = 0; i <= n; ++i) thetas.push_back(theta * i / n);
+  std::vector<RingSolution> solved = model.sweep(thetas);
+  RingSolution last = solved.back();
+  if (path) *path = std::move(solved);
+  return last;
 }
+}  // namespace
 
 SolveWorker::SolveWorker(QObject* parent) : QObject(parent) { qRegisterMetaType<SolveResultPtr>(); }
 SolveWorker::~SolveWorker() = default;
@@ -32,7 +47,8 @@ bool SolveWorker::busy() const {
   return scheduled_;
 }
 
-SolveResult SolveWorker::solve_now(const state::DesignState& s, const RingSolution* warm, const RingModel* model) {
+SolveResult SolveWorker::solve_now(const state::DesignState& s, const RingSolution* warm, const RingModel* model,
+                                   std::vector<RingSolution>* path) {
   const auto start = std::chrono::steady_clock::now();
   SolveResult r;
   r.state = s;
@@ -46,6 +62,11 @@ SolveResult SolveWorker::solve_now(const state::DesignState& s, const RingSoluti
     r.knee = knee_kinematics(s.knee_model, theta, geom, body.omega);
     r.without_ring = inverse_dynamics(s.ring_joint(), theta, geom, body);
     r.ring = model->solve(theta, warm);
+    if (!r.ring.summary.IsSolutionUsable() && theta > 0) {
+      // A usable last station means every step converged, up to theta.
+      RingSolution fallback = solve_by_continuation(*model, theta, path);
+      if (fallback.summary.IsSolutionUsable()) r.ring = std::move(fallback);
+    }
     r.usable = r.ring.summary.IsSolutionUsable();
     if (r.usable)
       r.with_ring = inverse_dynamics(s.ring_joint(), theta, geom, body, r.ring.calf);
@@ -97,11 +118,16 @@ void SolveWorker::process() {
         // solve_now() reports the invalid input.
       }
     }
-    *result = solve_now(s, model_ ? nearest_converged(s.theta_rad()) : nullptr, model_.get());
+    std::vector<RingSolution> path;
+    *result = solve_now(s, model_ ? nearest_converged(s.theta_rad()) : nullptr, model_.get(), &path);
     result->id = id;
-    if (result->usable && model_) {
-      if (converged_.size() >= kMaxCached) converged_.erase(converged_.begin());
-      converged_[s.theta_rad()] = result->ring;
+    if (model_) {
+      path.push_back(result->ring);
+      for (const RingSolution& p : path) {
+        if (!p.summary.IsSolutionUsable()) continue;
+        if (converged_.size() >= kMaxCached) converged_.erase(converged_.begin());
+        converged_[p.theta] = p;
+      }
     }
     emit finished(result);
   }

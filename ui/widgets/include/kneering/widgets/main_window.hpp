@@ -14,6 +14,7 @@
 class QLabel;
 class QMenu;
 class QProgressBar;
+class QTabBar;
 class QToolButton;
 class QTimer;
 
@@ -99,6 +100,7 @@ class MainWindow : public QMainWindow {
   ReadoutsPanel* readouts_;
   RingView* view_;
   PlotsView* plots_;
+  QTabBar* plot_tabs_;
   QThread solver_thread_;
   SolveWorker* worker_;
   SweepRunner* sweeper_;

@@ -28,7 +28,6 @@ class ReadoutsPanel : public QWidget {
  private:
   QLabel* add(QGridLayout* grid, int row, const QString& key, const QString& label, const QString& tip, int col = 1);
   QMap<QString, QLabel*> values_;
-  QLabel* status_;
 };
 
 }  // namespace kneering::widgets

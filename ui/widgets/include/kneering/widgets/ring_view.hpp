@@ -22,8 +22,8 @@ class RingView : public VtkGlWidget {
   bool has_input() const { return has_input_; }
   void set_camera(scene::CameraPreset preset);
   void reset_view();  // the current preset again
-  // Widget coordinates (logical pixels, origin top-left) of a world point (m)
-  // under the current camera; for tests and overlays.
+  // Widget coordinates (logical pixels, origin top-left) of a point given in
+  // the thigh frame in metres, under the current camera; for tests and overlays.
   QPointF project(const Eigen::Vector3d& world) const;
 
  signals:

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "kneering/knee_dynamics.hpp"
 #include "kneering/knee_kinematics.hpp"
@@ -39,10 +40,12 @@ class SolveWorker : public QObject {
   // True while a request is pending or being solved.
   bool busy() const;
 
-  // Solves s synchronously (no thread), warm-started from *warm if given. The
-  // same computation request() runs in the worker thread; used by tests.
+  // Solves s synchronously (no thread), warm-started from *warm if given;
+  // if that fails, by continuation from theta = 0 in 5 deg steps (the
+  // converged stations go to *path). The same computation request() runs in
+  // the worker thread; used by tests.
   static SolveResult solve_now(const state::DesignState& s, const RingSolution* warm = nullptr,
-                               const RingModel* model = nullptr);
+                               const RingModel* model = nullptr, std::vector<RingSolution>* path = nullptr);
 
  signals:
   void finished(kneering::widgets::SolveResultPtr result);

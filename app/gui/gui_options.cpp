@@ -1,0 +1,109 @@
+#include "gui_options.hpp"
+
+#include <QCommandLineParser>
+#include <QRegularExpression>
+
+#include "kneering/errors.hpp"
+#include "kneering/widgets/session_io.hpp"
+
+namespace kneering::gui {
+
+namespace {
+double number(const QCommandLineParser& p, const QString& name) {
+  bool ok = false;
+  const double v = p.value(name).toDouble(&ok);
+  if (!ok) throw InvalidInput("--" + name.toStdString() + " = '" + p.value(name).toStdString() + "' is not a number");
+  return v;
+}
+QSize parse_size(const QString& text) {
+  static const QRegularExpression re(QStringLiteral("^(\\d{2,5})x(\\d{2,5})$"));
+  const auto m = re.match(text);
+  if (!m.hasMatch()) throw InvalidInput("--size = '" + text.toStdString() + "' must be WxH, e.g. 1280x800");
+  const int w = m.captured(1).toInt(), h = m.captured(2).toInt();
+  require_in_range("--size width", w, 640, 7680, "px");
+  require_in_range("--size height", h, 480, 4320, "px");
+  return {w, h};
+}
+}  // namespace
+
+GuiOptions parse_gui_options(const QStringList& arguments) {
+  QCommandLineParser p;
+  p.setApplicationDescription(
+      "kneering: drag the flexion angle and see the ring sensor twist and the knee roll and slide.\n"
+      "--headless [kneering-cli render options] hands the work to kneering-cli render (no display needed).");
+  p.addHelpOption();
+  p.addVersionOption();
+  const QList<QCommandLineOption> opts = {
+      {"screenshot", "Render, save the whole window to FILE (PNG) and exit.", "FILE"},
+      {"size", "Window size WxH in pixels (default 1280x800).", "WxH"},
+      {"session", "Start from a session file (JSON).", "FILE"},
+      {"theta-deg", "Flexion angle, deg [0, 120].", "DEG"},
+      {"material", "steel | titanium | aluminum | delrin | custom.", "NAME"},
+      {"youngs-gpa", "E of --material custom, GPa.", "GPA"},
+      {"poisson", "nu of --material custom.", "NU"},
+      {"density-kg-m3", "Density of --material custom, kg/m^3.", "RHO"},
+      {"aspect", "Section b/h [1, 20] (h kept).", "B/H"},
+      {"h-mm", "Section thickness h, mm.", "MM"},
+      {"radius-mm", "Ring radius R, mm.", "MM"},
+      {"knee-model", "pin | 1 | 2 | 3 (the ring couples to 3, else to the pin).", "MODEL"},
+      {"offsets", "paper | kinematic | none.", "NAME"},
+      {"color-by", "none | twist | bending | stress.", "FIELD"},
+      {"camera", "iso | front | side | top.", "NAME"},
+      {"benchmark-drag", "Drag theta over N frames (solve + render each), print frames/s and start-up time, exit.",
+       "N"},
+      {"timeout-s", "Give up --screenshot / --benchmark-drag after this many seconds (default 60).", "S"},
+      {"no-settings", "Neither restore nor save settings (window layout, last session, recent files)."},
+  };
+  p.addOptions(opts);
+  if (!p.parse(arguments)) throw InvalidInput(p.errorText().toStdString());
+  if (p.isSet("help")) p.showHelp(0);
+  if (p.isSet("version")) p.showVersion();
+  if (!p.positionalArguments().isEmpty())
+    throw InvalidInput("unexpected argument '" + p.positionalArguments().first().toStdString() + "'");
+
+  GuiOptions o;
+  state::DesignState& s = o.state;
+  if (p.isSet("session")) {
+    QString error;
+    auto loaded = widgets::read_session(p.value("session"), &error);
+    if (!loaded) throw InvalidInput("--session: " + error.toStdString());
+    s = *loaded;
+    o.state_given = true;
+  }
+  auto given = [&](const char* name) {
+    const bool set = p.isSet(name);
+    o.state_given = o.state_given || set;
+    return set;
+  };
+  if (given("theta-deg")) s.theta_deg = number(p, "theta-deg");
+  if (given("material")) s.material = p.value("material").toStdString();
+  if (given("youngs-gpa")) s.custom.E_gpa = number(p, "youngs-gpa");
+  if (given("poisson")) s.custom.nu = number(p, "poisson");
+  if (given("density-kg-m3")) s.custom.density = number(p, "density-kg-m3");
+  if (given("aspect")) s.aspect = number(p, "aspect");
+  if (given("h-mm")) s.h_mm = number(p, "h-mm");
+  if (given("radius-mm")) s.R_mm = number(p, "radius-mm");
+  if (given("knee-model")) s.knee_model = knee_model_from_string(p.value("knee-model").toStdString());
+  if (given("offsets")) s.offsets = offsets_from_string(p.value("offsets").toStdString());
+  if (given("color-by")) s.view.color = p.value("color-by").toStdString();
+  if (given("camera")) s.view.camera = p.value("camera").toStdString();
+  s.validate();
+
+  o.screenshot = p.value("screenshot");
+  if (p.isSet("size")) o.size = parse_size(p.value("size"));
+  if (p.isSet("benchmark-drag")) {
+    const double n = number(p, "benchmark-drag");
+    require_in_range("--benchmark-drag", n, 1, 100000, "frames");
+    o.benchmark_drag = static_cast<int>(n);
+  }
+  if (p.isSet("timeout-s")) {
+    const double t = number(p, "timeout-s");
+    require_in_range("--timeout-s", t, 1, 3600, "s");
+    o.timeout_ms = static_cast<int>(t * 1000);
+  }
+  // Scripted runs are reproducible: they never touch the user's settings.
+  o.use_settings = !p.isSet("no-settings") && o.screenshot.isEmpty() && o.benchmark_drag == 0;
+  return o;
+}
+
+}  // namespace kneering::gui

@@ -1,0 +1,26 @@
+#pragma once
+// Command line of the `kneering` executable (QCommandLineParser), see docs/GUI.md.
+#include <QSize>
+#include <QString>
+#include <QStringList>
+#include <optional>
+
+#include "kneering/state/design_state.hpp"
+
+namespace kneering::gui {
+
+struct GuiOptions {
+  state::DesignState state;   // the design to start with
+  bool state_given = false;   // a design option or --session was given: do not restore the last session
+  QString screenshot;         // --screenshot FILE.png: render, save the whole window, exit
+  QSize size{1280, 800};      // --size WxH window size
+  int benchmark_drag = 0;     // --benchmark-drag N: N drag frames, print frames/s
+  bool use_settings = true;   // --no-settings
+  int timeout_ms = 60000;     // --timeout-s for --screenshot / --benchmark-drag
+};
+
+// Parses argv (without --headless handling). Throws InvalidInput naming the
+// option and the allowed values; prints --help / --version and exits itself.
+GuiOptions parse_gui_options(const QStringList& arguments);
+
+}  // namespace kneering::gui

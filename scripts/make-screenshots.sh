@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Regenerates screenshots/ (headless PNGs, no display needed):
+#   scripts/make-screenshots.sh [BUILD_DIR]     (default build/release)
+# The 3D scene at a few flexion angles and colour fields, and every figure of
+# the paper (docs/RENDERING.md). 1600x1000 scene images, 1200x750 figures.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build="${1:-build/release}"
+cli="$build/app/cli/kneering-cli"
+if [ ! -x "$cli" ]; then
+  [ -f "$build/CMakeCache.txt" ] || cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$build" --target kneering-cli
+fi
+out=screenshots
+mkdir -p "$out"
+
+scene() {  # NAME ARGS...
+  local name="$1"; shift
+  echo "screenshots/$name.png" >&2
+  "$cli" render --size 1600x1000 "$@" --out "$out/$name.png"
+}
+# Example 1 (pin knee): the twist at two angles, from two sides.
+scene scene_iso_theta30        --theta-deg 30 --camera iso
+scene scene_iso_theta90_twist  --theta-deg 90 --camera iso  --color-by twist --thickness-scale 3
+scene scene_side_theta90_twist --theta-deg 90 --camera side --color-by twist --thickness-scale 3
+scene scene_front_theta60_bending --theta-deg 60 --camera front --color-by bending
+# Example 2 (bio-joint, Model 3 drawn): offsets of (9), the stress estimate.
+scene scene_iso_bio_theta60_stress --theta-deg 60 --knee bio --camera iso --color-by stress --thickness-scale 3
+scene scene_side_bio_theta60       --theta-deg 60 --knee bio --camera side
+scene scene_side_model1_theta45    --theta-deg 45 --knee-model 1 --camera side
+scene scene_top_theta45            --theta-deg 45 --camera top --color-by twist
+
+# The paper's figures (PNG only here; `kneering-cli figures` also writes CSV).
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+"$cli" figures --size 1200x750 --out "$tmp"
+for f in fig3 fig4a fig4b fig7 fig8 fig9 fig10; do cp "$tmp/$f.png" "$out/$f.png"; done
+
+# ---- GUI owner: the desktop window screenshot goes here (kneering --screenshot) ----
+# (needs an X server, e.g. xvfb-run -a -s "-screen 0 1280x1024x24" ...)
+# ---- end of the GUI part ----
+
+ls -l "$out" >&2

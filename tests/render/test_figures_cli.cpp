@@ -1,0 +1,106 @@
+// kneering-cli figures: every figure is written as PNG + CSV, and each chart
+// has drawn series inside its plot area and a legend beside it (read back
+// from the PNG with the plot/legend boxes of --layout).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "png_image.hpp"
+#include "support/run_process.hpp"
+
+namespace kneering::test {
+namespace {
+
+const char* kFigures[] = {"fig3", "fig4a", "fig4b", "fig7", "fig8", "fig9", "fig10"};
+
+class FiguresCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = test_output_dir("figures");
+    for (const auto& e : std::filesystem::directory_iterator(dir_)) std::filesystem::remove(e.path());
+    result_ = run_cli("figures --size 1200x750 --layout --out " + dir_);
+  }
+  static std::string dir_;
+  static ProcessResult result_;
+};
+std::string FiguresCli::dir_;
+ProcessResult FiguresCli::result_;
+
+TEST_F(FiguresCli, WritesEveryFigureAndTheScene) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.err;
+  EXPECT_TRUE(result_.out.empty());
+  EXPECT_NE(result_.err.find("fig10"), std::string::npos) << "progress goes to stderr";
+  for (const char* id : kFigures) {
+    for (const char* ext : {".png", ".csv"})
+      EXPECT_TRUE(std::filesystem::exists(dir_ + "/" + id + ext)) << id << ext;
+    std::ifstream csv(dir_ + "/" + id + ".csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header, "panel,series,x,y") << id;
+  }
+  for (const char* name : {"scene_iso.png", "scene_side.png"}) {
+    const Image im = read_png(dir_ + "/" + name);
+    EXPECT_EQ(im.width, 1200) << name;
+    EXPECT_EQ(im.height, 750) << name;
+  }
+  // Only the final files: no temporaries left behind.
+  for (const auto& e : std::filesystem::directory_iterator(dir_))
+    EXPECT_NE(e.path().filename().string().front(), '.') << "left " << e.path();
+}
+
+TEST_F(FiguresCli, EachChartHasSeriesInItsPlotAreaAndALegend) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.err;
+  for (const char* id : kFigures) {
+    const std::string png = dir_ + "/" + id + ".png";
+    SCOPED_TRACE(std::string("image: ") + png);
+    const Image im = read_png(png);
+    ASSERT_EQ(im.width, 1200);
+    ASSERT_EQ(im.height, 750);
+    std::ifstream in(dir_ + "/" + id + ".layout.json");
+    const nlohmann::json layout = nlohmann::json::parse(in);
+    ASSERT_GE(layout["panels"].size(), 1u);
+    int legends = 0;
+    for (const auto& p : layout["panels"]) {
+      const auto b = p["plot"].get<std::vector<double>>();
+      const int x0 = static_cast<int>(b[0]) + 3, y0 = static_cast<int>(b[1]) + 3;
+      const int x1 = static_cast<int>(b[2]) - 3, y1 = static_cast<int>(b[3]) - 3;
+      ASSERT_GT(x1 - x0, 100) << "plot area too narrow";
+      ASSERT_GT(y1 - y0, 100) << "plot area too low";
+      // Series are drawn in saturated palette colours; grid, axes and text are grey.
+      EXPECT_GT(count_pixels(im, x0, y0, x1, y1, is_coloured), 200) << id << ": no series drawn";
+      const auto l = p["legend"].get<std::vector<double>>();
+      if (l[2] - l[0] <= 0) continue;  // panels sharing a legend
+      ++legends;
+      EXPECT_GE(l[0], 0);
+      EXPECT_GE(l[1], 0);
+      EXPECT_LE(l[2], im.width + 1);
+      EXPECT_LE(l[3], im.height + 1);
+      // Outside the plot area: a legend never hides a curve.
+      EXPECT_GE(l[0], b[2] - 1) << id << ": legend overlaps the plot area";
+      // It holds text (dark) and line samples (coloured).
+      const int lx0 = static_cast<int>(l[0]), ly0 = static_cast<int>(l[1]);
+      const int lx1 = static_cast<int>(l[2]), ly1 = static_cast<int>(l[3]);
+      EXPECT_GT(count_pixels(im, lx0, ly0, lx1, ly1, [](auto c) { return c[0] + c[1] + c[2] < 300; }), 20)
+          << id << ": legend has no text";
+      EXPECT_GT(count_pixels(im, lx0, ly0, lx1, ly1, is_coloured), 10) << id << ": legend has no line sample";
+    }
+    EXPECT_GE(legends, 1) << id;
+  }
+}
+
+TEST(FiguresCliErrors, BadOptionsExitTwo) {
+  const std::string dir = test_output_dir("figures_bad");
+  for (const std::string& args : std::vector<std::string>{"--only fig99 --out " + dir, "--size 12 --out " + dir, "--out /proc/kneering-figs",
+                                 "--threads -1 --out " + dir}) {
+    const ProcessResult r = run_cli("figures " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << args;
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir)) << "a failed figures run wrote files";
+}
+
+}  // namespace
+}  // namespace kneering::test
