@@ -20,7 +20,7 @@ endif()
 # Rendering owner: wall time of kneering-cli render / figures (one process per iteration).
 if(TARGET kneering-cli)
   add_executable(bench_render bench_render.cpp)
-  target_link_libraries(bench_render PRIVATE benchmark::benchmark)
+  target_link_libraries(bench_render PRIVATE kneering::scene benchmark::benchmark)
   target_compile_definitions(bench_render PRIVATE KNEERING_CLI="$<TARGET_FILE:kneering-cli>")
   add_dependencies(bench_render kneering-cli)
   kneering_warnings(bench_render)

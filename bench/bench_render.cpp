@@ -9,7 +9,25 @@
 #include <filesystem>
 #include <string>
 
+#include "kneering/ring.hpp"
+#include "kneering/scene/scene.hpp"
+#include "kneering/units.hpp"
+
 namespace {
+
+// Scene::update alone (no GL): what the GUI pays per frame besides the solve
+// and the GL render.
+void BM_SceneUpdate(benchmark::State& state) {
+  const kneering::RingDesign design;
+  const kneering::RingModel model(design);
+  const double theta = kneering::deg_to_rad(45);
+  const kneering::scene::SceneInput in{design, model.solve(theta), kneering::KneeModel::RollingSliding, theta, ""};
+  kneering::scene::SceneOptions opt;
+  opt.color = kneering::scene::ColorField::Stress;
+  kneering::scene::Scene scene;
+  for (auto _ : state) scene.update(in, opt);
+}
+BENCHMARK(BM_SceneUpdate)->Unit(benchmark::kMillisecond);
 
 std::string out_dir() {
   const auto dir = std::filesystem::temp_directory_path() / "kneering-bench-render";

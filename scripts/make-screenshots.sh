@@ -38,6 +38,19 @@ for f in fig3 fig4a fig4b fig7 fig8 fig9 fig10; do cp "$tmp/$f.png" "$out/$f.png
 
 # ---- GUI owner: the desktop window screenshot goes here (kneering --screenshot) ----
 # (needs an X server, e.g. xvfb-run -a -s "-screen 0 1280x1024x24" ...)
+# The whole window at 1280x800 (docs/GUI.md), skipped without the GUI or Xvfb.
+gui="$build/app/gui/kneering"
+if [ -x "$gui" ] && command -v xvfb-run >/dev/null; then
+  window() {  # NAME ARGS...
+    local name="$1"; shift
+    echo "screenshots/$name.png" >&2
+    xvfb-run -a -s "-screen 0 1280x1024x24" "$gui" --size 1280x800 "$@" --screenshot "$out/$name.png"
+  }
+  window gui_window_pin_theta45        --theta-deg 45
+  window gui_window_model3_theta60_twist --theta-deg 60 --knee-model 3 --color-by twist --thickness-scale 3
+else
+  echo "make-screenshots: no $gui or no xvfb-run: GUI screenshot skipped" >&2
+fi
 # ---- end of the GUI part ----
 
 ls -l "$out" >&2

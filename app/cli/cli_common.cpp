@@ -125,12 +125,14 @@ void add_ring_options(CLI::App* app, RingCliOptions& o) {
       ->check(CLI::IsMember({"paper", "quaternion"}))->capture_default_str()->group(g);
   app->add_flag("--self-weight", o.self_weight, "include the ring's weight along +Z")->group(g);
   app->add_option("--nodes", o.nodes, "shooting nodes [2, 200]")->capture_default_str()->group(g);
-  app->add_option("--steps", o.steps, "RK4 steps per segment [1, 10000]")->capture_default_str()->group(g);
+  app->add_option("--steps", o.steps, "integrator steps per segment [1, 10000]")->capture_default_str()->group(g);
   app->add_option("--tolerance", o.tolerance, "Newton stop, ||C||_inf (normalized) (0, 1e-2]")
       ->capture_default_str()->group(g);
   app->add_option("--max-iterations", o.max_iterations, "Newton iterations [1, 1000]")
       ->capture_default_str()->group(g);
-  app->add_option("--jacobian", o.jacobian, "DC: variational | fd")
+  app->add_option("--integrator", o.integrator, "per-segment integrator: extrapolation8 (order 8) | rk4")
+      ->check(CLI::IsMember({"extrapolation8", "rk4"}))->capture_default_str()->group(g);
+  app->add_option("--jacobian", o.jacobian, "DC: fd (finite differences) | variational (exact)")
       ->check(CLI::IsMember({"variational", "fd"}))->capture_default_str()->group(g);
 }
 
@@ -172,6 +174,7 @@ ShootingOptions shooting_options(const RingCliOptions& o) {
   s.steps_per_segment = o.steps;
   s.tolerance = o.tolerance;
   s.max_iterations = o.max_iterations;
+  s.integrator = o.integrator == "rk4" ? Integrator::RK4 : Integrator::Extrapolation8;
   s.jacobian = o.jacobian == "fd" ? JacobianKind::FiniteDifference : JacobianKind::Variational;
   std::string error;
   if (!s.IsValid(&error)) throw InvalidInput(error);

@@ -61,7 +61,8 @@ struct RingCliOptions {
   int steps = ShootingOptions{}.steps_per_segment;
   double tolerance = ShootingOptions{}.tolerance;
   int max_iterations = ShootingOptions{}.max_iterations;
-  std::string jacobian = "variational";
+  std::string integrator = ShootingOptions{}.integrator == Integrator::RK4 ? "rk4" : "extrapolation8";
+  std::string jacobian = ShootingOptions{}.jacobian == JacobianKind::Variational ? "variational" : "fd";
 };
 void add_ring_options(CLI::App* app, RingCliOptions& o);
 // Builds and validates (throws InvalidInput naming the flag).

@@ -79,7 +79,9 @@ void write_file_atomically(const std::string& path, const std::vector<unsigned c
   namespace fs = std::filesystem;
   check_writable(path, flag);
   const fs::path target(path);
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+  std::string name = ".";  // built by append: GCC 12 warns (-Wrestrict, a false positive) on "." + string
+  name.append(target.filename().string()).append(".tmp").append(std::to_string(getpid()));
+  const fs::path tmp = target.parent_path() / name;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));

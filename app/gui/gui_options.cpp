@@ -49,6 +49,7 @@ GuiOptions parse_gui_options(const QStringList& arguments) {
       {"offsets", "paper | kinematic | none.", "NAME"},
       {"color-by", "none | twist | bending | stress.", "FIELD"},
       {"camera", "iso | front | side | top.", "NAME"},
+      {"thickness-scale", "Drawn thickness exaggeration [1, 50].", "X"},
       {"benchmark-drag", "Drag theta over N frames (solve + render each), print frames/s and start-up time, exit.",
        "N"},
       {"timeout-s", "Give up --screenshot / --benchmark-drag after this many seconds (default 60).", "S"},
@@ -87,6 +88,7 @@ GuiOptions parse_gui_options(const QStringList& arguments) {
   if (given("offsets")) s.offsets = offsets_from_string(p.value("offsets").toStdString());
   if (given("color-by")) s.view.color = p.value("color-by").toStdString();
   if (given("camera")) s.view.camera = p.value("camera").toStdString();
+  if (given("thickness-scale")) s.view.thickness_scale = number(p, "thickness-scale");
   s.validate();
 
   o.screenshot = p.value("screenshot");

@@ -34,6 +34,14 @@ bool wants_headless(int argc, char** argv) {
 
 int exec_headless(int argc, char** argv) {
   std::vector<std::string> args{cli_path(), "render"};
+  bool model3 = false, knee_given = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if ((a == "--knee-model" && i + 1 < argc && std::strcmp(argv[i + 1], "3") == 0) || a == "--knee-model=3") model3 = true;
+    if (a == "--knee" || a.rfind("--knee=", 0) == 0) knee_given = true;
+  }
+  // As in the window: the ring couples to the bio-joint when Model 3 is drawn.
+  if (model3 && !knee_given) args.insert(args.end(), {"--knee", "bio"});
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--headless") continue;

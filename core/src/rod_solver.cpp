@@ -327,7 +327,7 @@ StepResult newton(const Shooter<F>& sh, Eigen::VectorXd& x, double lambda, Shoot
     try {
       res = sh.evaluate(x, lambda, refresh ? jac.get() : nullptr);
       if (refresh) ++sum.jacobian_evaluations;
-      if (!refresh && res.norm > 0.25 * previous && res.norm >= o.tolerance) {
+      if (!refresh && res.norm > 0.5 * previous && res.norm >= o.tolerance) {
         chord = false;  // slow contraction: exact Newton from here on
         jac = std::make_shared<ShootingJacobian>();
         res = sh.evaluate(x, lambda, jac.get());
@@ -475,6 +475,9 @@ RodSolution solve_with(const RodProblem& p, const ShootingOptions& o, const RodS
       for (int i = 0; i + 1 < sh.nodes(); ++i) {
         sh.integrate(sh.node_s(i), sh.node_s(i + 1), per, Shooter<F>::node(sol.unknowns, i), c,
                      [&](double s, const Vec13& x) { station(s, x); });
+        // The segment's end is the next node (they differ by < tolerance).
+        sol.shape.pop_back();
+        station(sh.node_s(i + 1), Shooter<F>::node(sol.unknowns, i + 1));
       }
       const Pose<double> a = F::pose(0.0, Shooter<F>::node(sol.unknowns, 0), c);
       const Pose<double> b = F::pose(n.L, Shooter<F>::node(sol.unknowns, sh.nodes() - 1), c);

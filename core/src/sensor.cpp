@@ -72,6 +72,82 @@ const std::vector<double>& Sensor::calibration_xe() const { return impl_->xe; }
 double Sensor::xe_min() const { return std::min(impl_->xe.front(), impl_->xe.back()); }
 double Sensor::xe_max() const { return std::max(impl_->xe.front(), impl_->xe.back()); }
 
+namespace {
+
+// The root of f(theta) = X_e(theta) - xe in a bracket [a, b] of the table.
+struct Bracket {
+  double a, b, fa, fb;
+};
+
+// Regula falsi with the Illinois modification (halve the kept end's value
+// when the same end is kept twice), on the real solver.
+class Inversion {
+ public:
+  Inversion(const RingModel& model, const SensorOptions& o, const RingSolution& start, Bracket br, double xe)
+      : model_(model), o_(o), warm_(start), sol_(start), br_(br), xe_(xe) {
+    f_ = start.Xe - xe;
+    theta_ = std::abs(br.fa) < std::abs(br.fb) ? br.a : br.b;
+    theta_prev_ = theta_ == br.a ? br.b : br.a;
+    f_prev_ = theta_ == br.a ? br.fb : br.fa;
+  }
+
+  // Iterates until a stop criterion of SensorOptions holds; returns the solves spent.
+  int run() {
+    const double tol = o_.xe_tolerance * model_.design().R;
+    int solves = 0;
+    while (std::abs(f_) > tol && correction() > o_.theta_tolerance && br_.b - br_.a > 1e-13) {
+      if (solves >= o_.max_iterations)
+        throw RingSolveFailed("sensor inversion did not converge for X_e = " + mm(xe_) + " after " +
+                              std::to_string(solves) + " ring solves: |X_e(theta) - X_e| = " + mm(std::abs(f_)) +
+                              " > tolerance " + mm(tol));
+      step();
+      ++solves;
+    }
+    return solves;
+  }
+  double theta() const { return theta_; }
+  const RingSolution& solution() const { return sol_; }
+
+ private:
+  static std::string mm(double m) { return format_number(m_to_mm(m)) + " mm"; }
+
+  // Predicted secant correction |f| / |slope|, rad, from the last two evaluations.
+  double correction() const {
+    return std::abs(f_) * std::abs(theta_ - theta_prev_) / std::max(std::abs(f_ - f_prev_), 1e-300);
+  }
+
+  void step() {
+    Bracket& k = br_;
+    double t = (k.a * k.fb - k.b * k.fa) / (k.fb - k.fa);
+    if (!(t > k.a && t < k.b)) t = 0.5 * (k.a + k.b);
+    sol_ = model_.solve(t, &warm_);
+    if (!sol_.summary.IsSolutionUsable())
+      throw RingSolveFailed("ring solve failed at theta = " + format_number(rad_to_deg(t)) + " deg: residual " +
+                            format_number(sol_.summary.residual) + " (" + sol_.summary.BriefReport() + ")");
+    theta_prev_ = theta_, f_prev_ = f_;
+    theta_ = t, f_ = sol_.Xe - xe_;
+    if ((f_ < 0) == (k.fa < 0)) {
+      k.a = t, k.fa = f_;
+      if (side_ == -1) k.fb *= 0.5;
+      side_ = -1;
+    } else {
+      k.b = t, k.fb = f_;
+      if (side_ == 1) k.fa *= 0.5;
+      side_ = 1;
+    }
+  }
+
+  const RingModel& model_;
+  const SensorOptions& o_;
+  const RingSolution& warm_;  // the nearest calibration solution
+  RingSolution sol_;
+  Bracket br_;
+  double xe_, f_ = 0, theta_ = 0, theta_prev_ = 0, f_prev_ = 0;
+  int side_ = 0;
+};
+
+}  // namespace
+
 SensorEstimate Sensor::estimate(double xe) const {
   const Impl& p = *impl_;
   SensorEstimate e;
@@ -84,50 +160,17 @@ SensorEstimate Sensor::estimate(double xe) const {
     return e;
   }
   e.in_range = true;
-  // Bracket [a, b] of the table with f(a), f(b) of opposite signs (or zero).
+  // The table interval [i, i+1] whose X_e values enclose xe.
   const double sign = p.increasing ? 1.0 : -1.0;
   size_t i = 0;
   while (i + 2 < p.xe.size() && sign * (p.xe[i + 1] - xe) < 0) ++i;
-  double a = p.theta[i], b = p.theta[i + 1];
-  double fa = p.xe[i] - xe, fb = p.xe[i + 1] - xe;
-  const double tol = p.options.xe_tolerance * p.model.design().R;
-  const RingSolution* warm = &p.calibration[std::abs(fa) < std::abs(fb) ? i : i + 1];
-  RingSolution sol = std::abs(fa) < std::abs(fb) ? p.calibration[i] : p.calibration[i + 1];
-  double f = std::abs(fa) < std::abs(fb) ? fa : fb;
-  double theta = std::abs(fa) < std::abs(fb) ? a : b;
-  int side = 0;  // Illinois: which end was kept last time
-  // Predicted secant correction |f| / |slope|, rad, the slope from the last
-  // two (unscaled) evaluations.
-  double theta_prev = theta == a ? b : a, f_prev = theta == a ? fb : fa;
-  auto correction = [&] { return std::abs(f) * std::abs(theta - theta_prev) / std::max(std::abs(f - f_prev), 1e-300); };
-  while (std::abs(f) > tol && correction() > p.options.theta_tolerance && b - a > 1e-13) {
-    if (e.solves >= p.options.max_iterations)
-      throw RingSolveFailed("sensor inversion did not converge for X_e = " + mm(xe) + " after " +
-                               std::to_string(e.solves) + " ring solves: |X_e(theta) - X_e| = " + mm(std::abs(f)) +
-                               " > tolerance " + mm(tol));
-    double t = (a * fb - b * fa) / (fb - fa);  // regula falsi inside the bracket
-    if (!(t > a && t < b)) t = 0.5 * (a + b);
-    sol = p.model.solve(t, warm);
-    ++e.solves;
-    if (!sol.summary.IsSolutionUsable())
-      throw RingSolveFailed("ring solve failed at theta = " + format_number(rad_to_deg(t)) + " deg: residual " +
-                               format_number(sol.summary.residual) + " (" + sol.summary.BriefReport() + ")");
-    theta_prev = theta, f_prev = f;
-    f = sol.Xe - xe;
-    theta = t;
-    if ((f < 0) == (fa < 0)) {
-      a = t, fa = f;
-      if (side == -1) fb *= 0.5;
-      side = -1;
-    } else {
-      b = t, fb = f;
-      if (side == 1) fa *= 0.5;
-      side = 1;
-    }
-  }
-  e.theta = theta;
-  e.xe_residual = sol.Xe - xe;
-  e.calf = sol.calf;
+  const Bracket br{p.theta[i], p.theta[i + 1], p.xe[i] - xe, p.xe[i + 1] - xe};
+  const size_t nearest = std::abs(br.fa) < std::abs(br.fb) ? i : i + 1;
+  Inversion inv(p.model, p.options, p.calibration[nearest], br, xe);
+  e.solves = inv.run();
+  e.theta = inv.theta();
+  e.xe_residual = inv.solution().Xe - xe;
+  e.calf = inv.solution().calf;
   e.forces = inverse_dynamics(p.model.design().knee, e.theta, p.model.design().knee_geometry, p.body, e.calf);
   return e;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "kneering/errors.hpp"
@@ -231,4 +232,24 @@ TEST(Study, Fig3Model3IsX0MinusRollingPlusSlidingOfFig4a) {
   const Series& slide = series(f4, 0, "s_slide (7)");
   for (size_t i = 0; i < c.x.size(); ++i)
     EXPECT_NEAR(c.y[i], 1e3 * s.knee.x0 - roll.y[i] + slide.y[i], 1e-9) << c.x[i];
+}
+
+// Progress counts every solved angle of the 12 sweeps; returning false stops
+// the study with StudyCancelled (on one or two threads).
+TEST(Study, Fig8ReportsProgressAndCanBeCancelled) {
+  StudySettings s = coarse(30);
+  std::atomic<int> last{0}, calls{0};
+  make_fig8(s, [&](int done, int total) {
+    EXPECT_EQ(total, 12 * 5);
+    last = done;
+    ++calls;
+    return true;
+  });
+  EXPECT_EQ(last.load(), 60);
+  EXPECT_EQ(calls.load(), 60);
+  for (int threads : {1, 2}) {
+    s.threads = threads;
+    EXPECT_THROW(make_fig8(s, [](int done, int) { return done < 7; }), StudyCancelled) << threads;
+  }
+  EXPECT_THROW(make_figure("fig9", coarse(10), [](int done, int) { return done < 3; }), StudyCancelled);
 }

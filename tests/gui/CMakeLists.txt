@@ -4,11 +4,9 @@ kneering_add_gtest(test_design_state SOURCES test_design_state.cpp test_sweep_da
                    LIBS kneering::state LABELS gui)
 kneering_add_gtest(test_gui_window
   SOURCES gui_test_main.cpp test_main_window.cpp test_session.cpp test_screenshot.cpp
-          ${PROJECT_SOURCE_DIR}/tests/support/run_process.cpp
-  LIBS kneering::widgets Qt6::Test
+  LIBS kneering::widgets kneering_test_support Qt6::Test
   LABELS gui
   XVFB)
-target_include_directories(test_gui_window PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_gui_window PRIVATE KNEERING_GUI_EXE="$<TARGET_FILE:kneering>")
 add_dependencies(test_gui_window kneering)
 add_dependencies(test_gui_window kneering-cli)

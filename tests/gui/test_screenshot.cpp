@@ -40,18 +40,19 @@ TEST_F(WindowTest, TheViewShowsTheRingWhereItIsProjected) {
   // The background of a row: its left edge inside the view (a vertical gradient allowed).
   auto background = [&](int y) { return image.pixel(rect.left() + 2, y); };
   int inside = 0, drawn = 0;
-  QRectF spread;
+  double x_min = 1e9, x_max = -1e9;
   for (const RodSample& p : window->last_good()->ring.shape) {
     const QPointF w = view->project(p.position) + QPointF(rect.topLeft());
     const QPoint q = w.toPoint();
-    spread = spread.isNull() ? QRectF(w, QSizeF(0, 0)) : spread.united(QRectF(w, QSizeF(0, 0)));
+    x_min = std::min(x_min, w.x());
+    x_max = std::max(x_max, w.x());
     if (!rect.adjusted(4, 4, -4, -4).contains(q)) continue;
     ++inside;
     if (channel_distance(image.pixel(q), background(q.y())) > 40) ++drawn;
   }
   EXPECT_GE(inside, 50) << "the camera should frame the whole ring; image " << path;
   // The projection is right (units, camera): the ring's diameter 2R spans a good part of the view.
-  EXPECT_GT(spread.width(), 0.3 * rect.width()) << "projected stations bunched together; image " << path;
+  EXPECT_GT(x_max - x_min, 0.3 * rect.width()) << "projected stations bunched together; image " << path;
   EXPECT_GE(drawn, inside * 9 / 10) << "ring stations drawn in the background colour; image " << path;
   // And the view is not all ring: a corner is background.
   EXPECT_LT(channel_distance(image.pixel(rect.right() - 3, rect.top() + 3), background(rect.top() + 3)), 10);

@@ -32,8 +32,9 @@ struct RingDesign {
   bool self_weight = false;        // density * A * g along +Z
   KneeGeometry knee_geometry;      // for the bio-joint offsets (Model 3)
 
-  // Throws InvalidInput: 1 mm <= R <= 1 m, 0 < h <= b... (ranges in the message),
-  // 1 <= b/h <= 100, material valid.
+  // Throws InvalidInput (naming the value and its range) unless the material
+  // is valid, 1 mm <= R <= 1 m, 1e-6 <= h <= 0.1 m, 1e-6 <= b <= 1 m,
+  // 1 <= b/h <= 100, b <= R, and knee_geometry is valid.
   void validate() const;
 };
 

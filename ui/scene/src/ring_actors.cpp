@@ -6,6 +6,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkTextProperty.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -80,7 +81,11 @@ RingLayer build_ring(const SceneInput& in, const SceneOptions& opt, const FieldV
   const Vec3 size(block, b + 3.0, block);
   add(layer.props, make_actor(make_box(root.p - 0.5 * block * root.frame.col(0), root.frame, size), kFootColor));
   add(layer.props, make_actor(make_box(tip.p + 0.5 * block * tip.frame.col(0), tip.frame, size), kFootColor));
-  layer.thigh_label = make_label("thigh foot (clamped)", root.p + Vec3(-4, 0, 1.2 * block), kTextColor, font);
+  // Right-justified, ending left of the block, so neither hides the other.
+  auto thigh = make_label("thigh foot (clamped)", root.p + Vec3(-8, 0, 1.5 * block), kTextColor, font);
+  thigh->GetTextProperty()->SetJustificationToRight();
+  thigh->SetDisplayOffset(-4, 4);
+  layer.thigh_label = thigh;
   add(layer.props, layer.thigh_label);
 
   // Prismatic slide of the calf foot: a rail along X through the foot, a tick
@@ -95,7 +100,7 @@ RingLayer build_ring(const SceneInput& in, const SceneOptions& opt, const FieldV
                               Rgb{0.15, 0.35, 0.65}, 1.0, 2.0));
   char buf[96];
   std::snprintf(buf, sizeof buf, "calf foot, slide along X\nX_e = %+.4f mm", m_to_mm(in.ring.Xe));
-  add(layer.props, make_label(buf, foot + Vec3(6, 0, 1.2 * block), kTextColor, font));
+  add(layer.props, make_label(buf, Vec3(rail_c.x() + 24, foot.y(), foot.z() + 1.5 * block), kTextColor, font));
   return layer;
 }
 
