@@ -6,6 +6,7 @@
 
 #include <QApplication>
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -20,9 +21,20 @@ namespace {
 
 kneering::widgets::MainWindow* g_window = nullptr;
 
-void wait_for_frame(kneering::widgets::VtkGlWidget* view, long before) {
-  while (!(g_window->idle() && view->framesRendered() > before))
+// Processes events until view has rendered a new frame and the window is idle;
+// false after 10 s.
+bool wait_for_frame(kneering::widgets::VtkGlWidget* view, long before) {
+  QElapsedTimer clock;
+  clock.start();
+  while (!(g_window->idle() && view->framesRendered() > before)) {
+    if (clock.elapsed() > 10000) {
+      std::fprintf(stderr, "bench_gui: frames %ld (before %ld), idle %d, visible %d, result %d\n", view->framesRendered(),
+                   before, g_window->idle() ? 1 : 0, view->isVisible() ? 1 : 0, g_window->last_result() ? 1 : 0);
+      return false;
+    }
     QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+  }
+  return true;
 }
 
 // A triangle wave 0 -> 120 -> 0 deg in 0.5 deg steps, like a slow drag.
@@ -31,17 +43,22 @@ double drag_angle(int k) {
   return 0.5 * (k <= 240 ? k : 480 - k);
 }
 
-// One drag step: the slider moves, the ring is solved (warm start) in the
-// worker thread and the view renders it.
+// Dragging theta in the real executable: `kneering --benchmark-drag 120`
+// moves the slider 120 times, each step solved in the worker thread and
+// rendered; the time per frame is reported (frames/s = 1 / time).
 void BM_DragFrame(benchmark::State& st) {
-  int k = 0;
   for (auto _ : st) {
-    g_window->controls()->set_theta_deg(drag_angle(++k));
-    wait_for_frame(g_window->ring_view(), g_window->ring_view()->framesRendered());
+    FILE* p = popen(KNEERING_GUI_EXE " --benchmark-drag 120 2>/dev/null", "r");
+    double fps = -1;
+    char line[256];
+    while (p && fgets(line, sizeof line, p)) std::sscanf(line, "drag: %lf frames/s", &fps);
+    if (p) pclose(p);
+    if (fps <= 0) return st.SkipWithError("kneering --benchmark-drag printed no frame rate");
+    st.SetIterationTime(1.0 / fps);
+    st.counters["frames_per_s"] = fps;
   }
-  st.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_DragFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_DragFrame)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(3);
 
 // Rendering alone: the 3D view repainted with no new solve.
 void BM_RenderViewOnly(benchmark::State& st) {
@@ -49,7 +66,7 @@ void BM_RenderViewOnly(benchmark::State& st) {
   for (auto _ : st) {
     const long before = view->framesRendered();
     view->update();
-    wait_for_frame(view, before);
+    if (!wait_for_frame(view, before)) return st.SkipWithError("no frame within 10 s");
   }
 }
 BENCHMARK(BM_RenderViewOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -67,18 +84,6 @@ void BM_SceneUpdate(benchmark::State& st) {
   for (auto _ : st) g_window->ring_view()->show_input(in, opt);
 }
 BENCHMARK(BM_SceneUpdate)->Unit(benchmark::kMillisecond);
-
-// The plots rebuilt with a new marker and repainted (at most 10/s while dragging).
-void BM_PlotsMarkerRedraw(benchmark::State& st) {
-  auto* plots = g_window->plots();
-  int k = 0;
-  for (auto _ : st) {
-    const long before = plots->framesRendered();
-    plots->set_marker(drag_angle(++k));
-    wait_for_frame(plots, before);
-  }
-}
-BENCHMARK(BM_PlotsMarkerRedraw)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The worker's solve alone (warm start from the previous angle), no thread.
 void BM_SolveWarm(benchmark::State& st) {

@@ -109,8 +109,6 @@ class Inversion {
   const RingSolution& solution() const { return sol_; }
 
  private:
-  static std::string mm(double m) { return format_number(m_to_mm(m)) + " mm"; }
-
   // Predicted secant correction |f| / |slope|, rad, from the last two evaluations.
   double correction() const {
     return std::abs(f_) * std::abs(theta_ - theta_prev_) / std::max(std::abs(f_ - f_prev_), 1e-300);

@@ -3,6 +3,7 @@
 // from the PNG with the plot/legend boxes of --layout).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -19,7 +20,12 @@ const char* kFigures[] = {"fig3", "fig4a", "fig4b", "fig7", "fig8", "fig9", "fig
 class FiguresCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = test_output_dir("figures");
+    // One directory per test process: ctest runs the tests of this suite in
+    // parallel processes (gtest_discover_tests), each with its own filter.
+    std::string name = "figures_" + ::testing::GTEST_FLAG(filter);
+    for (char& c : name)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
+    dir_ = test_output_dir(name);
     for (const auto& e : std::filesystem::directory_iterator(dir_)) std::filesystem::remove(e.path());
     result_ = run_cli("figures --size 1200x750 --layout --out " + dir_);
   }

@@ -26,7 +26,7 @@ namespace kneering::widgets {
 
 namespace {
 constexpr int kSweepDebounceMs = 250;    // a sweep starts when the design has been still this long
-constexpr int kMarkerIntervalMs = 100;   // plot marker redraws at most 10 per second
+constexpr int kMarkerIntervalMs = 250;   // plot marker redraws at most 4 per second (a chart redraw costs ~3 view frames)
 constexpr int kProgressAfterMs = 1000;   // show the progress bar only for sweeps longer than this
 constexpr double kSceneFontScale = 0.75; // scene labels are sized for 1600 x 1000 images; the view is ~600 px
 }  // namespace
@@ -245,13 +245,13 @@ void MainWindow::on_sweep_finished(SweepDataPtr d, const QString& error) {
 bool MainWindow::idle() const {
   const bool solved = last_result_ && last_result_->id == last_request_ && !worker_->busy();
   const bool drawn = !last_good_ || !view_->isVisible() || view_->framesRendered() > frames_at_result_;
-  return solved && drawn && !sweeper_->running() && !sweep_timer_->isActive() && !marker_timer_->isActive();
+  return solved && drawn && !sweeper_->running() && !sweep_timer_->isActive();
 }
 
 bool MainWindow::wait_until_idle(int timeout_ms) {
   QElapsedTimer clock;
   clock.start();
-  while (!idle()) {
+  while (!idle() || marker_timer_->isActive()) {
     if (clock.elapsed() > timeout_ms) return false;
     QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
   }

@@ -50,7 +50,8 @@ class MainWindow : public QMainWindow {
 
   // No solve pending and no sweep running, and the view shows the last result.
   bool idle() const;
-  // Processes events until idle() or timeout; false on timeout.
+  // Processes events until idle() and the plot marker is drawn, or timeout;
+  // false on timeout.
   bool wait_until_idle(int timeout_ms);
 
   bool load_session(const QString& path, QString* error);
