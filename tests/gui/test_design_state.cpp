@@ -23,7 +23,11 @@ DesignState everything_changed() {
   s.offsets = Offsets::Kinematic;
   s.torsion = Torsion::Polar;
   s.self_weight = true;
-  s.solver = {Formulation::Paper, 12, 20, 1e-9, 40, JacobianKind::FiniteDifference};
+  // The opposite of the default Jacobian, whichever it is.
+  const JacobianKind other_jacobian = ShootingOptions{}.jacobian == JacobianKind::FiniteDifference
+                                          ? JacobianKind::Variational
+                                          : JacobianKind::FiniteDifference;
+  s.solver = {Formulation::Paper, 12, 20, 1e-9, 40, other_jacobian};
   s.view = {"stress", "side", 5.0, false, false};
   s.sweep.step_deg = 5.0;
   return s;
