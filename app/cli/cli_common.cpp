@@ -139,12 +139,15 @@ void add_ring_options(CLI::App* app, RingCliOptions& o) {
 RingDesign ring_design(const RingCliOptions& o) {
   RingDesign d;
   if (o.material == "custom") {
+    if (std::isnan(o.youngs_gpa) || std::isnan(o.poisson) || std::isnan(o.density))
+      throw InvalidInput("--material custom needs --youngs-gpa (0, 10000] GPa, --poisson (-1, 0.5) "
+                         "and --density-kg-m3 [0, 1e5]");
     require_in_range("--youngs-gpa", o.youngs_gpa, 1e-6, 1e4, "GPa");
     require_in_range("--poisson", o.poisson, -0.999, 0.499);
     require_in_range("--density-kg-m3", o.density, 0, 1e5, "kg/m^3");
     d.material = Material{"custom", o.youngs_gpa * 1e9, o.poisson, o.density};
   } else {
-    if (o.youngs_gpa != 0 || o.poisson != 0 || o.density != 0)
+    if (!std::isnan(o.youngs_gpa) || !std::isnan(o.poisson) || !std::isnan(o.density))
       throw InvalidInput("--youngs-gpa, --poisson and --density-kg-m3 need --material custom (got --material " +
                          o.material + ")");
     d.material = material_by_name(o.material);

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <iosfwd>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -47,7 +48,10 @@ std::vector<double> parse_range_deg(const std::string& text, const std::string& 
 // render and figures.
 struct RingCliOptions {
   std::string material = "steel";
-  double youngs_gpa = 0, poisson = 0, density = 0;  // --material custom
+  // --material custom; NaN = not given.
+  double youngs_gpa = std::numeric_limits<double>::quiet_NaN();
+  double poisson = std::numeric_limits<double>::quiet_NaN();
+  double density = std::numeric_limits<double>::quiet_NaN();
   double aspect = 0;                                // b/h; 0 = not given
   double b_mm = 0;                                  // 0 = not given
   double h_mm = 0.635;

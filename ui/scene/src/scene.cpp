@@ -26,18 +26,30 @@ struct Scene::Impl {
   vtkSmartPointer<vtkCellPicker> picker = vtkSmartPointer<vtkCellPicker>::New();
   std::vector<RodSample> shape;
   bool camera_placed = false;
+  bool thigh_label_visible = true;  // false in the side view (set_camera)
+  // The props in the renderer, per layer, in drawing order. update() keeps
+  // them and their GPU resources (shaders, buffers, text textures) and only
+  // changes their data (detail::sync_props): a new actor per frame made the
+  // first render after each update ~60 ms on llvmpipe.
+  detail::Props ring, knee, axes, scale_bar, overlay;
   // The scale bar lies across the view: rebuilt by set_camera.
   std::optional<SceneInput> scale_input;
   double font_scale = 1;
-  detail::Props scale_bar;
   int scale_axis = 0;
+  // Re-adds every layer's props in drawing order (translucent props are drawn
+  // in this order: there is no depth peeling).
+  void relink() {
+    renderer->RemoveAllViewProps();
+    for (const detail::Props* layer : {&ring, &knee, &axes, &scale_bar, &overlay})
+      for (const auto& p : *layer) renderer->AddViewProp(p);
+  }
+  // Syncs one layer with freshly built props; true when the renderer's list must be relinked.
+  static bool sync(detail::Props& live, const detail::Props& fresh) { return detail::sync_props(live, fresh); }
   void place_scale_bar(int axis) {
-    for (const auto& p : scale_bar) renderer->RemoveViewProp(p);
-    scale_bar.clear();
     scale_axis = axis;
-    if (!scale_input) return;
-    scale_bar = detail::build_scale_bar(*scale_input, font_scale, axis);
-    for (const auto& p : scale_bar) renderer->AddViewProp(p);
+    detail::Props fresh;
+    if (scale_input) fresh = detail::build_scale_bar(*scale_input, font_scale, axis);
+    if (sync(scale_bar, fresh)) relink();
   }
 };
 
@@ -58,36 +70,43 @@ void Scene::update(const SceneInput& in, const SceneOptions& opt) {
                        " is out of range [1, 100]");
   if (!(opt.font_scale > 0.1 && opt.font_scale <= 10.0))
     throw InvalidInput("font scale = " + format_number(opt.font_scale) + " is out of range (0.1, 10]");
-  vtkRenderer* ren = impl_->renderer;
-  ren->RemoveAllViewProps();
-  impl_->picker->InitializePickList();
+  Impl& im = *impl_;
+  im.picker->InitializePickList();
 
   std::optional<detail::FieldValues> field;
   if (opt.color != ColorField::None && !in.ring.shape.empty())
     field = detail::field_values(opt.color, in.design, in.ring);
   const detail::FieldValues* f = field ? &*field : nullptr;
 
-  auto add_all = [ren](const detail::Props& props) {
-    for (const auto& p : props) ren->AddViewProp(p);
-  };
+  // Build the layers afresh (CPU only, cheap), then carry the new data into
+  // the props already in the renderer.
   detail::RingLayer ring = detail::build_ring(in, opt, f, opt.font_scale);
-  add_all(ring.props);
-  if (opt.show_knee) add_all(detail::build_knee(in, opt.font_scale));
-  impl_->scale_bar.clear();
-  impl_->scale_input.reset();
+  bool relink = Impl::sync(im.ring, ring.props);
+  relink |= Impl::sync(im.knee, opt.show_knee ? detail::build_knee(in, opt.font_scale) : detail::Props{});
+  relink |= Impl::sync(im.axes, opt.show_axes ? detail::build_axes(in, opt.font_scale) : detail::Props{});
+  im.scale_input.reset();
+  detail::Props scale;
   if (opt.show_axes) {
-    add_all(detail::build_axes(in, opt.font_scale));
-    impl_->scale_input = in;
-    impl_->scale_input->ring.shape.clear();
-    impl_->font_scale = opt.font_scale;
-    impl_->place_scale_bar(impl_->scale_axis);
+    im.scale_input = in;
+    im.scale_input->ring.shape.clear();
+    im.font_scale = opt.font_scale;
+    scale = detail::build_scale_bar(*im.scale_input, im.font_scale, im.scale_axis);
   }
-  if (opt.show_overlay) add_all(detail::build_overlay(in, opt, f, opt.font_scale));
+  relink |= Impl::sync(im.scale_bar, scale);
+  relink |= Impl::sync(im.overlay, opt.show_overlay ? detail::build_overlay(in, opt, f, opt.font_scale) : detail::Props{});
+  if (relink) im.relink();
 
-  impl_->strip = ring.strip;
-  impl_->thigh_label = ring.thigh_label;
-  if (ring.strip) impl_->picker->AddPickList(ring.strip);
-  impl_->shape = in.ring.shape;
+  // The live counterparts of the layer's strip and thigh label (same index).
+  auto live_of = [&](const vtkProp* p) -> vtkProp* {
+    for (size_t i = 0; i < ring.props.size() && i < im.ring.size(); ++i)
+      if (ring.props[i] == p) return im.ring[i];
+    return nullptr;
+  };
+  im.strip = vtkActor::SafeDownCast(ring.strip ? live_of(ring.strip) : nullptr);
+  im.thigh_label = ring.thigh_label ? live_of(ring.thigh_label) : nullptr;
+  if (im.thigh_label) im.thigh_label->SetVisibility(im.thigh_label_visible);
+  if (im.strip) im.picker->AddPickList(im.strip);
+  im.shape = in.ring.shape;
   if (!impl_->camera_placed) set_camera(CameraPreset::Iso);
 }
 
@@ -103,7 +122,8 @@ void Scene::set_camera(CameraPreset preset) {
   }
   dir.normalize();
   impl_->place_scale_bar(preset == CameraPreset::Side ? 1 : 0);
-  if (impl_->thigh_label) impl_->thigh_label->SetVisibility(preset != CameraPreset::Side);
+  impl_->thigh_label_visible = preset != CameraPreset::Side;
+  if (impl_->thigh_label) impl_->thigh_label->SetVisibility(impl_->thigh_label_visible);
   double bounds[6];
   impl_->renderer->ComputeVisiblePropBounds(bounds);
   Vec3 c(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
