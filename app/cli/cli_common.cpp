@@ -63,20 +63,24 @@ void write_table(const Table& table, Format format, std::ostream& out) {
 namespace {
 
 double parse_number(const std::string& text, const std::string& flag, const std::string& whole) {
+  if (const auto v = to_finite_number(text)) return *v;
+  throw InvalidInput(flag + " '" + whole + "': '" + text +
+                     "' is not a finite number (expected A:B:STEP or one value)");
+}
+
+}  // namespace
+
+std::optional<double> to_finite_number(const std::string& text) {
   size_t used = 0;
   double v = 0;
   try {
     v = std::stod(text, &used);
   } catch (const std::exception&) {
-    used = 0;
+    return std::nullopt;
   }
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw InvalidInput(flag + " '" + whole + "': '" + text +
-                       "' is not a finite number (expected A:B:STEP or one value)");
+  if (used == 0 || used != text.size() || !std::isfinite(v)) return std::nullopt;
   return v;
 }
-
-}  // namespace
 
 std::vector<double> parse_range_deg(const std::string& text, const std::string& flag, double lo,
                                     double hi) {

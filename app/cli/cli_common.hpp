@@ -6,6 +6,7 @@
 #include <iosfwd>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct Table {
 // CSV: header, rows (%.10g), then "# key=value" per summary entry.
 // JSON: {"columns": [...], "rows": [{col: value, ...}, ...], "summary": {...}}.
 void write_table(const Table& table, Format format, std::ostream& out);
+
+// The whole of text as a finite number, or nullopt (empty, trailing characters, nan, inf).
+std::optional<double> to_finite_number(const std::string& text);
 
 // Parses "A:B:STEP" (B included when on the grid) or a single number, in deg,
 // each value within [lo, hi]. Throws InvalidInput naming the flag and value.

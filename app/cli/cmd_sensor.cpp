@@ -42,16 +42,8 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 }
 
 double parse_cell(const std::string& text, const std::string& where) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw InvalidInput(where + ": '" + text + "' is not a finite number");
-  return v;
+  if (const auto v = to_finite_number(text)) return *v;
+  throw InvalidInput(where + ": '" + text + "' is not a finite number");
 }
 
 // A CSV with a header naming the column xe_mm (and optionally t_s); '#' lines

@@ -5,34 +5,13 @@
 
 #include "kneering/widgets/controls_panel.hpp"
 #include "kneering/state/design_state_json.hpp"
+#include "state_fixture.hpp"
 #include "window_fixture.hpp"
 
 using namespace kneering;
 using kneering::test::WindowTest;
 
-namespace {
-state::DesignState everything_changed() {
-  state::DesignState s;
-  s.theta_deg = 47.5;
-  s.material = "custom";
-  s.custom = {150.0, 0.31, 6000.0};
-  s.aspect = 3.0;
-  s.h_mm = 0.8;
-  s.R_mm = 90.0;
-  s.knee_model = KneeModel::RollingSliding;
-  s.offsets = Offsets::Kinematic;
-  s.torsion = Torsion::Polar;
-  s.self_weight = true;
-  // The opposite of the default Jacobian, whichever it is.
-  const JacobianKind other_jacobian = ShootingOptions{}.jacobian == JacobianKind::FiniteDifference
-                                          ? JacobianKind::Variational
-                                          : JacobianKind::FiniteDifference;
-  s.solver = {Formulation::Paper, 12, 20, 1e-9, 40, other_jacobian};
-  s.view = {"stress", "side", 5.0, false, false};
-  s.sweep.step_deg = 5.0;
-  return s;
-}
-}  // namespace
+using kneering::test::everything_changed;
 
 TEST_F(WindowTest, SessionSaveLoadRestoresEverySetting) {
   QTemporaryDir dir;

@@ -2,9 +2,13 @@
 // through the same OSMesa routing as kneering-cli (compiled into this test).
 #include <gtest/gtest.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 
 #include <cmath>
+#include <fstream>
+#include <string>
 
 #include "kneering/errors.hpp"
 #include "kneering/ring.hpp"
@@ -57,6 +61,65 @@ TEST(ScenePick, ReturnsTheStationUnderTheCursor) {
   }
   EXPECT_FALSE(scene.pick(2, 2).has_value()) << "a corner of the image is not on the ring";
   win.window()->RemoveRenderer(ren);
+}
+
+// Scene::update keeps the props in the renderer and changes their data in
+// place (the GUI calls it per frame): after updates with other angles, knee
+// models and fields, the image is the one a fresh scene draws, and the ring
+// strip is still the same actor.
+TEST(SceneUpdate, InPlaceUpdateDrawsWhatAFreshSceneDraws) {
+  RingDesign bio;
+  bio.knee = KneeJoint::Bio;
+  bio.offsets = Offsets::Paper;
+  const RingDesign pin;
+  auto input = [](const RingDesign& d, KneeModel km, double deg) {
+    const double th = deg_to_rad(deg);
+    return SceneInput{d, RingModel(d).solve(th), km, th, ""};
+  };
+  SceneOptions plain, stress;
+  stress.color = ColorField::Stress;
+  SceneOptions twist;
+  twist.color = ColorField::Twist;
+  twist.show_ghost = false;
+  cli::OffscreenWindow win(480, 320);
+  auto png_of = [&win](Scene& s) {
+    win.window()->AddRenderer(s.renderer());
+    s.set_camera(CameraPreset::Iso);
+    auto png = win.render_png();
+    win.window()->RemoveRenderer(s.renderer());
+    return png;
+  };
+  struct Step {
+    SceneInput in;
+    SceneOptions opt;
+  };
+  const std::vector<Step> steps = {{input(pin, KneeModel::Pin, 0), plain},
+                                   {input(pin, KneeModel::TwoCircles, 30), twist},
+                                   {input(bio, KneeModel::RollingSliding, 60), stress},
+                                   {input(bio, KneeModel::RollingSliding, 75), stress}};
+  Scene reused;
+  vtkProp* strip_before = nullptr;
+  for (size_t k = 0; k < steps.size(); ++k) {
+    reused.update(steps[k].in, steps[k].opt);
+    const auto got = png_of(reused);
+    Scene fresh;
+    fresh.update(steps[k].in, steps[k].opt);
+    const auto want = png_of(fresh);
+    if (got != want) {
+      const std::string base = std::string(KNEERING_TEST_OUT) + "/scene_update_step" + std::to_string(k);
+      std::ofstream(base + "_updated.png", std::ios::binary).write(reinterpret_cast<const char*>(got.data()), static_cast<std::streamsize>(got.size()));
+      std::ofstream(base + "_fresh.png", std::ios::binary).write(reinterpret_cast<const char*>(want.data()), static_cast<std::streamsize>(want.size()));
+      ADD_FAILURE() << "step " << k << ": the updated scene differs from a fresh one: " << base << "_{updated,fresh}.png";
+    }
+    EXPECT_EQ(reused.renderer()->GetViewProps()->GetNumberOfItems(),
+              fresh.renderer()->GetViewProps()->GetNumberOfItems());
+    // Steps 2 and 3 draw the same props: the first (the strip) is kept.
+    vtkObject* first = reused.renderer()->GetViewProps()->GetItemAsObject(0);
+    if (k == 3) {
+      EXPECT_EQ(first, strip_before) << "the strip actor was replaced";
+    }
+    strip_before = vtkProp::SafeDownCast(first);
+  }
 }
 
 }  // namespace
