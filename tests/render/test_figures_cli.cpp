@@ -77,6 +77,12 @@ TEST_F(FiguresCli, EachChartHasSeriesInItsPlotAreaAndALegend) {
       ASSERT_GT(y1 - y0, 100) << "plot area too low";
       // Series are drawn in saturated palette colours; grid, axes and text are grey.
       EXPECT_GT(count_pixels(im, x0, y0, x1, y1, is_coloured), 200) << id << ": no series drawn";
+      // theta axes span the data exactly: the curves reach the plot's right
+      // edge (no "nice" overshoot to 150 deg). Fig. 7 plots positions.
+      if (std::string(id) != "fig7") {
+        EXPECT_GT(count_pixels(im, x1 - 5, y0, x1 + 3, y1, is_coloured), 0)
+            << id << ": the curves stop short of the x axis end";
+      }
       const auto l = p["legend"].get<std::vector<double>>();
       if (l[2] - l[0] <= 0) continue;  // panels sharing a legend
       ++legends;
@@ -84,8 +90,11 @@ TEST_F(FiguresCli, EachChartHasSeriesInItsPlotAreaAndALegend) {
       EXPECT_GE(l[1], 0);
       EXPECT_LE(l[2], im.width + 1);
       EXPECT_LE(l[3], im.height + 1);
-      // Outside the plot area: a legend never hides a curve.
-      EXPECT_GE(l[0], b[2] - 1) << id << ": legend overlaps the plot area";
+      // Outside the plot area: a legend never hides a curve. It is on the
+      // right, or above the plot in a panel too narrow for that.
+      EXPECT_TRUE(l[0] >= b[2] - 1 || l[1] >= b[3] - 1)
+          << id << ": legend [" << l[0] << ", " << l[1] << ", " << l[2] << ", " << l[3]
+          << "] overlaps the plot area [" << b[0] << ", " << b[1] << ", " << b[2] << ", " << b[3] << "]";
       // It holds text (dark) and line samples (coloured).
       const int lx0 = static_cast<int>(l[0]), ly0 = static_cast<int>(l[1]);
       const int lx1 = static_cast<int>(l[2]), ly1 = static_cast<int>(l[3]);

@@ -60,6 +60,17 @@ void PanelChart::SetEqualAxes(bool on, const double b[4]) {
   std::copy(b, b + 4, bounds_);
 }
 
+void PanelChart::SetExactX(double x0, double x1, double min_px) {
+  exact_x_ = x1 > x0;
+  x_range_[0] = x0, x_range_[1] = x1;
+  tick_min_px_ = min_px;
+  tick_step_ = 0;
+  if (!exact_x_) return;
+  vtkAxis* ax = GetAxis(vtkAxis::BOTTOM);
+  ax->SetBehavior(vtkAxis::FIXED);
+  ax->SetRange(x0, x1);
+}
+
 bool PanelChart::Paint(vtkContext2D* painter) {
   // vtkChartMatrix puts the axes on the cell's edges; keep the axis labels,
   // titles and the outside legend inside the cell instead.
@@ -75,6 +86,47 @@ bool PanelChart::Paint(vtkContext2D* painter) {
     GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
     GetAxis(vtkAxis::BOTTOM)->SetRange(x0, x1);
     GetAxis(vtkAxis::LEFT)->SetRange(y0, y1);
+  }
+  if (exact_x_ && w > 10) {
+    // Round steps; prefer ones that divide the range so both ends are labelled.
+    const double span = x_range_[1] - x_range_[0];
+    const double plot_w = std::max(10.0, static_cast<double>(this->Point2[0] - this->Point1[0]));
+    const double steps[] = {1, 2, 5, 10, 15, 20, 30, 40, 60, 90, 120, 180, 360};
+    double step = 0;
+    for (bool dividing : {true, false}) {
+      for (double st : steps) {
+        const double n = span / st;
+        if (dividing && std::abs(n - std::round(n)) > 1e-9) continue;
+        if (plot_w / n >= tick_min_px_) {
+          step = st;
+          break;
+        }
+      }
+      if (step > 0) break;
+    }
+    if (step == 0) step = span;  // both ends only
+    vtkAxis* ax = GetAxis(vtkAxis::BOTTOM);
+    if (step != tick_step_) {
+      auto ticks = vtkSmartPointer<vtkDoubleArray>::New();
+      const double first = std::ceil(x_range_[0] / step - 1e-9) * step;
+      for (double t = first; t <= x_range_[1] + 1e-9 * span; t += step)
+        ticks->InsertNextValue(std::abs(t) < 1e-9 * span ? 0.0 : t);  // no "-0"
+      ax->SetCustomTickPositions(ticks);
+      tick_step_ = step;
+    }
+    ax->SetBehavior(vtkAxis::FIXED);
+    ax->SetRange(x_range_[0], x_range_[1]);
+  }
+  if (GetShowLegend()) {
+    // The legend stays outside the plot: on the right, or, when that would
+    // leave a narrow panel (the GUI's plots dock) too little plot width,
+    // centred above the plot.
+    vtkChartLegend* legend = GetLegend();
+    legend->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+    legend->SetVerticalAlignment(vtkChartLegend::TOP);
+    const float cell_w = GetSize().GetWidth();
+    const vtkRectf r = legend->GetBoundingRect(painter);
+    if (cell_w > 0 && r.GetWidth() > 0.3f * cell_w) legend->SetHorizontalAlignment(vtkChartLegend::CENTER);
   }
   const bool ok = vtkChartXY::Paint(painter);
   layout.plot[0] = this->Point1[0], layout.plot[1] = this->Point1[1];
@@ -160,6 +212,10 @@ void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) 
     const double pb[4] = {b[0] - pad, b[1] + pad, b[2] - pad, b[3] + pad};
     chart->SetEqualAxes(true, pb);
   }
+  // theta axes span the data exactly (the automatic range overshoots to a
+  // "nice" 150 or 200 deg for data on 0-120 deg in narrow panels).
+  if (!panel.equal_axes && b[0] < b[1] && panel.x_label.rfind("theta", 0) == 0)
+    chart->SetExactX(b[0], b[1], 70 * fs);
   chart->SetShowLegend(!panel.series.empty());
   vtkChartLegend* legend = chart->GetLegend();
   legend->SetInline(false);

@@ -21,6 +21,10 @@ class PanelChart : public vtkChartXY {
   vtkTypeMacro(PanelChart, vtkChartXY)
   bool Paint(vtkContext2D* painter) override;
   void SetEqualAxes(bool on, const double data_bounds[4]);
+  // A theta axis: the x range is exactly [x0, x1] (no "nice" overshoot) and
+  // the ticks are multiples of a round step that divides it, spaced to fit
+  // the plot width (labels at least min_px apart).
+  void SetExactX(double x0, double x1, double min_px);
   int panel_index = 0;
   bool painted = false;
   PanelLayout layout;  // of the last paint
@@ -31,6 +35,10 @@ class PanelChart : public vtkChartXY {
  private:
   bool equal_ = false;
   double bounds_[4] = {0, 1, 0, 1};  // xmin, xmax, ymin, ymax of the data, padded
+  bool exact_x_ = false;
+  double x_range_[2] = {0, 1};
+  double tick_min_px_ = 40;
+  double tick_step_ = 0;  // of the custom ticks last set
 };
 
 // The figure title above the grid and the notes below it.

@@ -3,11 +3,14 @@
 #include "kneering/scene/scene.hpp"
 
 #include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkPropCollection.h>
 #include <vtkCamera.h>
 #include <vtkCellPicker.h>
 #include <vtkProp.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -18,6 +21,39 @@
 namespace kneering::scene {
 
 using detail::Vec3;
+
+namespace {
+
+// vtkRenderer::ComputeVisiblePropBounds, except that a billboard label counts
+// as its anchor point: after a render its bounds are the quad it was last
+// drawn as, which would make the camera fit depend on the previous view (the
+// props are kept from one update to the next).
+void visible_bounds(vtkRenderer* ren, double b[6]) {
+  b[0] = b[2] = b[4] = VTK_DOUBLE_MAX;
+  b[1] = b[3] = b[5] = -VTK_DOUBLE_MAX;
+  vtkCollectionSimpleIterator it;
+  vtkPropCollection* props = ren->GetViewProps();
+  props->InitTraversal(it);
+  while (vtkProp* p = props->GetNextProp(it)) {
+    if (!p->GetVisibility() || !p->GetUseBounds()) continue;
+    double anchor[6];
+    const double* pb = nullptr;
+    if (auto* label = vtkBillboardTextActor3D::SafeDownCast(p)) {
+      const double* x = label->GetPosition();
+      for (int i = 0; i < 3; ++i) anchor[2 * i] = anchor[2 * i + 1] = x[i];
+      pb = anchor;
+    } else {
+      pb = p->GetBounds();
+    }
+    if (!pb || !(pb[0] >= -VTK_DOUBLE_MAX && pb[1] <= VTK_DOUBLE_MAX && pb[0] <= pb[1])) continue;
+    for (int i = 0; i < 3; ++i) {
+      b[2 * i] = std::min(b[2 * i], pb[2 * i]);
+      b[2 * i + 1] = std::max(b[2 * i + 1], pb[2 * i + 1]);
+    }
+  }
+}
+
+}  // namespace
 
 struct Scene::Impl {
   vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
@@ -125,16 +161,23 @@ void Scene::set_camera(CameraPreset preset) {
   impl_->thigh_label_visible = preset != CameraPreset::Side;
   if (impl_->thigh_label) impl_->thigh_label->SetVisibility(impl_->thigh_label_visible);
   double bounds[6];
-  impl_->renderer->ComputeVisiblePropBounds(bounds);
+  visible_bounds(impl_->renderer, bounds);
   Vec3 c(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
   if (!std::isfinite(c.x()) || bounds[0] > bounds[1]) c = Vec3(76, 0, -30);
   cam->SetFocalPoint(c.x(), c.y(), c.z());
   cam->SetPosition(c.x() + 500 * dir.x(), c.y() + 500 * dir.y(), c.z() + 500 * dir.z());
   cam->SetViewUp(up.x(), up.y(), up.z());
   cam->SetViewAngle(30);
-  impl_->renderer->ResetCamera();
+  const bool any = bounds[0] <= bounds[1];
+  if (any)
+    impl_->renderer->ResetCamera(bounds);
+  else
+    impl_->renderer->ResetCamera();
   cam->Zoom(1.25);
-  impl_->renderer->ResetCameraClippingRange();
+  if (any)
+    impl_->renderer->ResetCameraClippingRange(bounds);
+  else
+    impl_->renderer->ResetCameraClippingRange();
   impl_->camera_placed = true;
 }
 
