@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "support/expect_cli.hpp"
 #include "support/run_process.hpp"
 
 namespace kneering {
 namespace {
 
+using test::expect_bad_input;
 using test::run_cli;
 using nlohmann::json;
 constexpr double kPi = std::numbers::pi;
@@ -33,15 +35,6 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
-// Bad input: exit 2, empty stdout, one line on stderr containing each fragment.
-void expect_bad_input(const std::string& args, std::initializer_list<std::string> fragments) {
-  const test::ProcessResult r = run_cli(args);
-  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
-  EXPECT_TRUE(r.out.empty()) << args << "\nstdout: " << r.out;
-  EXPECT_EQ(lines_of(r.err).size(), 1u) << args << "\n" << r.err;
-  for (const std::string& f : fragments)
-    EXPECT_NE(r.err.find(f), std::string::npos) << args << ": '" << f << "' not in: " << r.err;
-}
 
 // ---- knee ------------------------------------------------------------------
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/expect_cli.hpp"
 #include "support/run_process.hpp"
 
 using kneering::test::run_cli;
@@ -143,10 +144,5 @@ TEST(CliRing, BadOptionsExitTwoWithEmptyStdoutAndNameTheValue) {
       {"ring --radius-mm -5", "-5"},
       {"ring --frobnicate", "--frobnicate"},
   };
-  for (const auto& [args, needle] : cases) {
-    const auto r = run_cli(args);
-    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
-    EXPECT_TRUE(r.out.empty()) << args;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": " << r.err;
-  }
+  for (const auto& [args, needle] : cases) kneering::test::expect_bad_input(args, {needle});
 }

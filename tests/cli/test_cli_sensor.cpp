@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "support/expect_cli.hpp"
 #include "support/run_process.hpp"
 
 using kneering::test::run_cli;
@@ -92,10 +93,5 @@ TEST(CliSensor, BadInputExitsTwoWithEmptyStdout) {
       {"sensor --xe-mm 0.1 --calibration-deg 0:160:1", "160"},
       {"sensor --xe-mm 0.1 --out-of-range maybe", "maybe"},
   };
-  for (const auto& [args, needle] : cases) {
-    const auto r = run_cli(args);
-    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
-    EXPECT_TRUE(r.out.empty()) << args;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": " << r.err;
-  }
+  for (const auto& [args, needle] : cases) kneering::test::expect_bad_input(args, {needle});
 }

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/expect_cli.hpp"
 #include "support/run_process.hpp"
 
 using kneering::test::run_cli;
@@ -60,10 +61,5 @@ TEST(CliStudy, BadArgumentsExitTwoWithEmptyStdout) {
       {"study fig3 --theta-deg 0:170:10", "170"},
       {"study fig3 --format yaml", "yaml"},
   };
-  for (const auto& [args, needle] : cases) {
-    const auto r = run_cli(args);
-    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
-    EXPECT_TRUE(r.out.empty()) << args;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": " << r.err;
-  }
+  for (const auto& [args, needle] : cases) kneering::test::expect_bad_input(args, {needle});
 }
