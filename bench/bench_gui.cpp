@@ -65,7 +65,7 @@ void BM_RenderViewOnly(benchmark::State& st) {
   auto* view = g_window->ring_view();
   for (auto _ : st) {
     const long before = view->framesRendered();
-    view->update();
+    view->requestRender();
     if (!wait_for_frame(view, before)) return st.SkipWithError("no frame within 10 s");
   }
 }

@@ -13,11 +13,13 @@ kneering_add_gtest(test_osmesa_routing SOURCES test_osmesa_routing.cpp
 kneering_add_gtest(test_figures_cli SOURCES test_figures_cli.cpp
   LIBS kneering_png_image kneering_test_support nlohmann_json::nlohmann_json LABELS render)
 
-# Scene::pick on a scene rendered through OSMesa: the test links libOSMesa
-# first and carries the routing of kneering-cli, exactly as kneering-cli does.
-kneering_add_gtest(test_scene_pick
-  SOURCES test_scene_pick.cpp ${PROJECT_SOURCE_DIR}/app/cli/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/osmesa_context.cpp
-  LIBS ${OSMESA_LIBRARY} kneering::scene LABELS render)
-target_include_directories(test_scene_pick PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
-set_target_properties(test_scene_pick PROPERTIES ENABLE_EXPORTS ON)
-vtk_module_autoinit(TARGETS test_scene_pick MODULES ${VTK_LIBRARIES})
+# The scene and the charts rendered in-process through OSMesa (Scene::pick,
+# in-place updates, move_marker): the test links libOSMesa first and carries
+# the routing of kneering-cli, exactly as kneering-cli does.
+kneering_add_gtest(test_scene_osmesa
+  SOURCES test_scene_pick.cpp test_chart_marker.cpp
+          ${PROJECT_SOURCE_DIR}/app/cli/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/osmesa_context.cpp
+  LIBS ${OSMESA_LIBRARY} kneering::scene kneering_png_image LABELS render)
+target_include_directories(test_scene_osmesa PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
+set_target_properties(test_scene_osmesa PROPERTIES ENABLE_EXPORTS ON)
+vtk_module_autoinit(TARGETS test_scene_osmesa MODULES ${VTK_LIBRARIES})

@@ -17,12 +17,9 @@ std::array<int, 3> Image::rgb(int x, int y) const {
   return {data[i], data[i + 1], data[i + 2]};
 }
 
-Image read_png(const std::string& path) {
+namespace {
+Image from_reader(vtkPNGReader* reader) {
   Image im;
-  if (!std::filesystem::exists(path)) return im;
-  auto reader = vtkSmartPointer<vtkPNGReader>::New();
-  if (!reader->CanReadFile(path.c_str())) return im;
-  reader->SetFileName(path.c_str());
   reader->Update();
   vtkImageData* d = reader->GetOutput();
   int dims[3];
@@ -33,6 +30,34 @@ Image read_png(const std::string& path) {
   const auto* p = static_cast<const std::uint8_t*>(d->GetScalarPointer());
   im.data.assign(p, p + static_cast<size_t>(im.width) * static_cast<size_t>(im.height) * static_cast<size_t>(im.channels));
   return im;
+}
+}  // namespace
+
+Image read_png(const std::string& path) {
+  if (!std::filesystem::exists(path)) return {};
+  auto reader = vtkSmartPointer<vtkPNGReader>::New();
+  if (!reader->CanReadFile(path.c_str())) return {};
+  reader->SetFileName(path.c_str());
+  return from_reader(reader);
+}
+
+Image decode_png(const std::vector<unsigned char>& png) {
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (png.size() < 8 || !std::equal(kSignature, kSignature + 8, png.begin())) return {};
+  auto reader = vtkSmartPointer<vtkPNGReader>::New();
+  reader->SetMemoryBuffer(png.data());
+  reader->SetMemoryBufferLength(static_cast<vtkIdType>(png.size()));
+  return from_reader(reader);
+}
+
+long differing_pixels(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
+  const Image ia = decode_png(a), ib = decode_png(b);
+  const long n = static_cast<long>(ia.width) * ia.height;
+  if (ia.width != ib.width || ia.height != ib.height || ia.width == 0) return std::max(n, 1L);
+  long diff = 0;
+  for (int y = 0; y < ia.height; ++y)
+    for (int x = 0; x < ia.width; ++x) diff += ia.rgb(x, y) != ib.rgb(x, y);
+  return diff;
 }
 
 bool is_background(const std::array<int, 3>& c) { return c[0] >= 250 && c[1] >= 250 && c[2] >= 250; }

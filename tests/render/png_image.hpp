@@ -18,6 +18,11 @@ struct Image {
 // Empty image (width 0) if the file cannot be read.
 Image read_png(const std::string& path);
 
+// Decodes PNG bytes (empty image if they are not a PNG).
+Image decode_png(const std::vector<unsigned char>& png);
+// Pixels whose RGB differ between two PNGs of the same size (all, if the sizes differ).
+long differing_pixels(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b);
+
 // The image's white background, within a tolerance.
 bool is_background(const std::array<int, 3>& c);
 // Saturated "ink" of a plotted series or a coloured field (not white, grey or black).

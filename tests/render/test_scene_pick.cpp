@@ -18,6 +18,7 @@
 #include "kneering/scene/scene.hpp"
 #include "kneering/units.hpp"
 #include "osmesa_context.hpp"
+#include "png_image.hpp"
 
 namespace kneering::scene {
 namespace {
@@ -66,36 +67,6 @@ TEST(ScenePick, ReturnsTheStationUnderTheCursor) {
   win.window()->RemoveRenderer(ren);
 }
 
-// Pixels whose RGB differ between two PNGs of the same size (all, if the sizes differ).
-long differing_pixels(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
-  auto decode = [](const std::vector<unsigned char>& png) {
-    auto r = vtkSmartPointer<vtkPNGReader>::New();
-    r->SetMemoryBuffer(png.data());
-    r->SetMemoryBufferLength(static_cast<vtkIdType>(png.size()));
-    r->Update();
-    vtkSmartPointer<vtkImageData> img = r->GetOutput();
-    return img;
-  };
-  auto ia = decode(a), ib = decode(b);
-  int da[3], db[3];
-  ia->GetDimensions(da);
-  ib->GetDimensions(db);
-  const long n = static_cast<long>(da[0]) * da[1];
-  if (da[0] != db[0] || da[1] != db[1] || ia->GetNumberOfScalarComponents() != ib->GetNumberOfScalarComponents())
-    return std::max(n, 1L);
-  const int c = ia->GetNumberOfScalarComponents();
-  const auto* pa = static_cast<const unsigned char*>(ia->GetScalarPointer());
-  const auto* pb = static_cast<const unsigned char*>(ib->GetScalarPointer());
-  long diff = 0;
-  for (long i = 0; i < n; ++i)
-    for (int k = 0; k < std::min(c, 3); ++k)
-      if (pa[i * c + k] != pb[i * c + k]) {
-        ++diff;
-        break;
-      }
-  return diff;
-}
-
 // Scene::update keeps the props in the renderer and changes their data in
 // place (the GUI calls it per frame): after updates with other angles, knee
 // models and fields, the image is the one a fresh scene draws, and the ring
@@ -140,7 +111,7 @@ TEST(SceneUpdate, InPlaceUpdateDrawsWhatAFreshSceneDraws) {
     const auto want = png_of(fresh);
     // Identical but for a few pixels where two translucent labels overlap
     // (their blending is not bit-exact when a label's texture is re-rendered).
-    const long differing = differing_pixels(got, want);
+    const long differing = test::differing_pixels(got, want);
     if (differing > 40) {
       const std::string base = std::string(KNEERING_TEST_OUT) + "/scene_update_step" + std::to_string(k);
       std::ofstream(base + "_updated.png", std::ios::binary).write(reinterpret_cast<const char*>(got.data()), static_cast<std::streamsize>(got.size()));

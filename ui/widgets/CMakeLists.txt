@@ -1,5 +1,5 @@
 # kneering_widgets (owned by the GUI work): the Qt 6 widgets of the desktop
-# application. VTK is hosted in QOpenGLWidget ourselves (PLATFORM.md: Debian's
+# application. VTK is hosted in a QOpenGLWindow ourselves (PLATFORM.md: Debian's
 # VTK Qt module is Qt 5 and must not be linked).
 set(CMAKE_AUTOMOC ON)
 set(KNEERING_WIDGETS_HEADERS
@@ -16,6 +16,8 @@ set(KNEERING_WIDGETS_HEADERS
 add_library(kneering_widgets STATIC
   ${KNEERING_WIDGETS_HEADERS}
   src/vtk_gl_widget.cpp
+  src/vtk_gl_window.hpp
+  src/vtk_gl_window.cpp
   src/ring_view.cpp
   src/plots_view.cpp
   src/controls_panel.cpp
@@ -29,6 +31,6 @@ add_library(kneering_widgets STATIC
 add_library(kneering::widgets ALIAS kneering_widgets)
 target_include_directories(kneering_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kneering_widgets
-  PUBLIC kneering::state kneering::scene Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PUBLIC kneering::state kneering::scene Qt6::Widgets Qt6::OpenGL
   PRIVATE Qt6::Concurrent)
 kneering_warnings(kneering_widgets)

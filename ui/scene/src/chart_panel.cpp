@@ -201,7 +201,8 @@ void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) 
     Series m{"", {*style.marker_x, *style.marker_x}, {b[2], b[3]}, false, false};
     if (m.y[0] == m.y[1]) m.y[0] -= 1, m.y[1] += 1;
     vtkPlot* line = chart->AddPlot(vtkChart::LINE);
-    line->SetInputData(series_table(m), 0, 1);
+    chart->marker = series_table(m);
+    line->SetInputData(chart->marker, 0, 1);
     line->SetColor(90, 90, 90, 255);
     line->SetWidth(static_cast<float>(1.5 * fs));
     line->GetPen()->SetLineType(vtkPen::DASH_DOT_LINE);

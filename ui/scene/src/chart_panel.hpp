@@ -2,6 +2,8 @@
 // One panel of a figure as a vtkChartXY (private to charts.cpp).
 #include <vtkChartXY.h>
 #include <vtkContextItem.h>
+#include <vtkSmartPointer.h>
+#include <vtkTable.h>
 
 #include <string>
 #include <vector>
@@ -27,6 +29,7 @@ class PanelChart : public vtkChartXY {
   void SetExactX(double x0, double x1, double min_px);
   int panel_index = 0;
   bool painted = false;
+  vtkSmartPointer<vtkTable> marker;  // the vertical line's (x, y) table, if any
   PanelLayout layout;  // of the last paint
 
  protected:

@@ -3,7 +3,10 @@
 #include "kneering/scene/charts.hpp"
 
 #include <vtkChartMatrix.h>
+#include <vtkAbstractArray.h>
 #include <vtkContextScene.h>
+#include <vtkTable.h>
+#include <vtkVariant.h>
 #include <vtkVector.h>
 
 #include <cmath>
@@ -52,21 +55,43 @@ void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyl
   scene->AddItem(frame);
 }
 
-std::vector<PanelLayout> figure_layout(vtkContextScene* scene) {
-  std::vector<PanelLayout> out;
+namespace {
+// Calls f on each panel chart of the figure on scene.
+template <class F>
+void for_each_chart(vtkContextScene* scene, F f) {
   for (unsigned int k = 0; k < scene->GetNumberOfItems(); ++k) {
     auto* matrix = vtkChartMatrix::SafeDownCast(scene->GetItem(k));
     if (!matrix) continue;
     const vtkVector2i size = matrix->GetSize();
     for (int x = 0; x < size.GetX(); ++x)
-      for (int y = 0; y < size.GetY(); ++y) {
-        auto* chart = detail::PanelChart::SafeDownCast(matrix->GetChart(vtkVector2i(x, y)));
-        if (!chart || !chart->painted) continue;
-        const auto i = static_cast<size_t>(chart->panel_index);
-        if (out.size() <= i) out.resize(i + 1);
-        out[i] = chart->layout;
-      }
+      for (int y = 0; y < size.GetY(); ++y)
+        if (auto* chart = detail::PanelChart::SafeDownCast(matrix->GetChart(vtkVector2i(x, y)))) f(chart);
   }
+}
+}  // namespace
+
+bool move_marker(vtkContextScene* scene, double x) {
+  bool found = false;
+  for_each_chart(scene, [&](detail::PanelChart* chart) {
+    if (!chart->marker) return;
+    vtkAbstractArray* xs = chart->marker->GetColumn(0);
+    for (vtkIdType i = 0; i < chart->marker->GetNumberOfRows(); ++i) chart->marker->SetValue(i, 0, x);
+    xs->Modified();
+    chart->marker->Modified();
+    found = true;
+  });
+  if (found) scene->SetDirty(true);
+  return found;
+}
+
+std::vector<PanelLayout> figure_layout(vtkContextScene* scene) {
+  std::vector<PanelLayout> out;
+  for_each_chart(scene, [&](detail::PanelChart* chart) {
+    if (!chart->painted) return;
+    const auto i = static_cast<size_t>(chart->panel_index);
+    if (out.size() <= i) out.resize(i + 1);
+    out[i] = chart->layout;
+  });
   return out;
 }
 

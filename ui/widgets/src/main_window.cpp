@@ -26,7 +26,7 @@ namespace kneering::widgets {
 
 namespace {
 constexpr int kSweepDebounceMs = 250;    // a sweep starts when the design has been still this long
-constexpr int kMarkerIntervalMs = 250;   // plot marker redraws at most 4 per second (a chart redraw costs ~3 view frames)
+constexpr int kMarkerIntervalMs = 100;   // the plots' marker moves at most 10 times a second (a plot frame costs about one view frame)
 constexpr int kProgressAfterMs = 1000;   // show the progress bar only for sweeps longer than this
 constexpr double kSceneFontScale = 0.75; // scene labels are sized for 1600 x 1000 images; the view is ~600 px
 }  // namespace
@@ -54,10 +54,11 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   sweep_timer_->setSingleShot(true);
   sweep_timer_->setInterval(kSweepDebounceMs);
   connect(sweep_timer_, &QTimer::timeout, this, &MainWindow::start_sweep);
+
   marker_timer_ = new QTimer(this);
   marker_timer_->setSingleShot(true);
-  marker_timer_->setInterval(kMarkerIntervalMs);
-  connect(marker_timer_, &QTimer::timeout, this, [this] { plots_->set_marker(state_.theta_deg); });
+  connect(marker_timer_, &QTimer::timeout, this, &MainWindow::move_marker);
+  marker_clock_.start();
 
   connect(controls_, &ControlsPanel::state_changed, this, &MainWindow::on_state_changed);
   connect(controls_, &ControlsPanel::reset_view_requested, view_, &RingView::reset_view);
@@ -172,7 +173,6 @@ void MainWindow::on_state_changed(const state::DesignState& s) {
   if (view_only) show_scene();
   if (!swept_ || !state::same_ring_problem(*swept_, s) || swept_->sweep.step_deg != s.sweep.step_deg)
     sweep_timer_->start();
-  if (!marker_timer_->isActive()) marker_timer_->start();
 }
 
 void MainWindow::on_solved(SolveResultPtr r) {
@@ -181,14 +181,22 @@ void MainWindow::on_solved(SolveResultPtr r) {
     last_good_ = r;
     readouts_->show_result(*r);
     status_->setText(QString::fromStdString(r->ring.summary.BriefReport()));
-    status_->setStyleSheet({});
+    mark_status_failed(false);
     show_scene();
+    move_marker();
   } else {
     readouts_->show_failure(QString::fromStdString(r->error));
     status_->setText(tr("Solve failed, showing the last good state: %1").arg(QString::fromStdString(r->error)));
-    status_->setStyleSheet(QStringLiteral("color: #b00020"));
+    mark_status_failed(true);
   }
   emit result_shown(r);
+}
+
+// A style sheet re-polishes the label: set it only when the state changes.
+void MainWindow::mark_status_failed(bool failed) {
+  if (failed == status_failed_) return;
+  status_failed_ = failed;
+  status_->setStyleSheet(failed ? QStringLiteral("color: #b00020") : QString());
 }
 
 void MainWindow::show_scene() {
@@ -208,6 +216,21 @@ void MainWindow::show_scene() {
   opt.font_scale = kSceneFontScale;
   view_->show_input(in, opt);
   frames_at_result_ = view_->framesRendered();
+}
+
+// The marker follows the shown state: at once if it last moved more than
+// kMarkerIntervalMs ago, else when that interval is over (a drag's last angle
+// is always drawn).
+void MainWindow::move_marker() {
+  if (!last_good_) return;
+  const qint64 since = marker_clock_.elapsed();
+  if (since < kMarkerIntervalMs) {
+    if (!marker_timer_->isActive()) marker_timer_->start(static_cast<int>(kMarkerIntervalMs - since));
+    return;
+  }
+  marker_timer_->stop();
+  marker_clock_.restart();
+  plots_->set_marker(last_good_->state.theta_deg);
 }
 
 void MainWindow::start_sweep() {

@@ -5,6 +5,8 @@
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
+#include <utility>
+
 #include "kneering/scene/charts.hpp"
 
 namespace kneering::widgets {
@@ -24,6 +26,11 @@ PlotsView::PlotsView(QWidget* parent) : VtkGlWidget(parent), impl_(std::make_uni
   impl_->renderer->AddActor(impl_->actor);
   impl_->actor->GetScene()->SetRenderer(impl_->renderer);
   addRenderer(impl_->renderer);
+  // The charts fit their theta ticks to the previous layout: a rebuilt figure
+  // is drawn a second time to be exact (ui/scene/src/chart_panel.hpp).
+  connect(this, &VtkGlWidget::rendered, this, [this] {
+    if (std::exchange(settle_, false)) requestRender();
+  });
   setToolTip(tr("Sweep of the current design over 0-120 deg; the vertical line is the current theta. "
                 "Solid: with the ring, dashed: without."));
 }
@@ -37,8 +44,14 @@ void PlotsView::set_figure(const FigureData& fig) {
 
 void PlotsView::set_marker(double theta_deg) {
   if (marker_ && *marker_ == theta_deg) return;
+  const bool had_marker = marker_.has_value();
   marker_ = theta_deg;
-  if (fig_) rebuild();
+  if (!fig_) return;
+  // Moving the line is cheap; a rebuild is needed only for the first marker.
+  if (had_marker && scene::move_marker(impl_->actor->GetScene(), theta_deg))
+    requestRender();
+  else
+    rebuild();
 }
 
 void PlotsView::set_visible_panels(std::vector<int> panels) {
@@ -57,7 +70,8 @@ void PlotsView::rebuild() {
       if (i >= 0 && i < static_cast<int>(fig_->panels.size())) shown.panels.push_back(fig_->panels[std::size_t(i)]);
   }
   scene::build_figure(impl_->actor->GetScene(), shown, style);
-  update();
+  settle_ = true;
+  requestRender();
 }
 
 }  // namespace kneering::widgets

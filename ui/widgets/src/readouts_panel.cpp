@@ -117,7 +117,7 @@ void ReadoutsPanel::show_result(const SolveResult& r) {
   set("h_slide", fixed(m_to_mm(r.knee.h), 3) + ", " + fixed(m_to_mm(r.knee.s_slide), 3) + " mm");
   set("status", s.summary.IsSolutionUsable() ? tr("converged") : tr("not converged"));
   values_["status"]->setToolTip(QString::fromStdString(s.summary.BriefReport()));
-  values_["status"]->setStyleSheet({});
+  mark_failed(false);
   set("iterations", QString::number(s.summary.iterations));
   set("residual", num(s.summary.residual, 3));
   set("time", fixed(r.wall_time_s * 1e3, 2) + " ms");
@@ -129,7 +129,14 @@ void ReadoutsPanel::show_failure(const QString& message) {
   values_["status"]->setEnabled(true);
   values_["status"]->setText(tr("failed: showing last good"));
   values_["status"]->setToolTip(message);
-  values_["status"]->setStyleSheet(QStringLiteral("color: #b00020"));
+  mark_failed(true);
+}
+
+// A style sheet re-polishes the label: set it only when the state changes.
+void ReadoutsPanel::mark_failed(bool failed) {
+  if (failed == failed_) return;
+  failed_ = failed;
+  values_["status"]->setStyleSheet(failed ? QStringLiteral("color: #b00020") : QString());
 }
 
 void ReadoutsPanel::show_pick(const scene::RingPick& p) {

@@ -26,7 +26,7 @@ void RingView::show_input(const scene::SceneInput& input, const scene::SceneOpti
     scene_.set_camera(preset_);
     camera_placed_ = true;
   }
-  update();
+  requestRender();
 }
 
 void RingView::set_camera(scene::CameraPreset preset) {
@@ -34,7 +34,7 @@ void RingView::set_camera(scene::CameraPreset preset) {
   if (!has_input_) return;  // placed on the first input
   scene_.set_camera(preset);
   camera_placed_ = true;
-  update();
+  requestRender();
 }
 
 void RingView::reset_view() { set_camera(preset_); }

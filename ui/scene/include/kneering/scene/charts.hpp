@@ -19,6 +19,11 @@ struct ChartStyle {
 // Replaces the content of `scene` with the panels of fig laid out in a grid.
 void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyle& style = {});
 
+// Moves the marker line of every panel built with ChartStyle::marker_x to x
+// (no rebuild: the GUI calls it on every frame of a drag). False if the
+// figure on scene has no marker.
+bool move_marker(vtkContextScene* scene, double x);
+
 // Where each panel was drawn in the last render, in pixels with the origin at
 // the bottom-left: the plot area inside the axes and the legend box.
 struct PanelLayout {

@@ -78,6 +78,8 @@ class MainWindow : public QMainWindow {
   void on_sweep_finished(SweepDataPtr d, const QString& error);
   void start_sweep();
   void show_scene();
+  void mark_status_failed(bool failed);
+  void move_marker();
   void restore_settings();
   void save_settings();
   void add_recent(const QString& path);
@@ -106,8 +108,10 @@ class MainWindow : public QMainWindow {
   SolveWorker* worker_;
   SweepRunner* sweeper_;
   QTimer *sweep_timer_, *marker_timer_;
+  QElapsedTimer marker_clock_;
   QElapsedTimer sweep_clock_;
   QLabel* status_;
+  bool status_failed_ = false;
   QProgressBar* progress_;
   QToolButton* cancel_;
   QMenu* recent_menu_;

@@ -29,6 +29,7 @@ class PlotsView : public VtkGlWidget {
   std::optional<FigureData> fig_;
   std::optional<double> marker_;
   std::vector<int> visible_;
+  bool settle_ = false;  // a second render is due after a rebuild
 };
 
 }  // namespace kneering::widgets

@@ -27,7 +27,9 @@ class ReadoutsPanel : public QWidget {
 
  private:
   QLabel* add(QGridLayout* grid, int row, const QString& key, const QString& label, const QString& tip, int col = 1);
+  void mark_failed(bool failed);
   QMap<QString, QLabel*> values_;
+  bool failed_ = false;
 };
 
 }  // namespace kneering::widgets

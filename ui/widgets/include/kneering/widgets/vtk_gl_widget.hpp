@@ -1,18 +1,23 @@
 #pragma once
-// A Qt 6 QOpenGLWidget hosting a vtkGenericOpenGLRenderWindow (PLATFORM.md:
-// Debian's VTK Qt module is Qt 5, so the host is ours). Mouse, wheel and key
-// events go to a vtkGenericRenderWindowInteractor with a trackball-camera style.
+// A Qt 6 widget hosting a vtkGenericOpenGLRenderWindow (PLATFORM.md: Debian's
+// VTK Qt module is Qt 5, so the host is ours). The GL surface is a
+// QOpenGLWindow in a window container (src/vtk_gl_window.hpp), so that a new
+// frame costs one render of this view, not a GL composition of the whole
+// top-level window. Mouse, wheel and key events go to a
+// vtkGenericRenderWindowInteractor with a trackball-camera style.
 // Only the GUI thread may use it. No VTK header here.
-#include <QOpenGLWidget>
-#include <QPoint>
-#include <memory>
+#include <QImage>
+#include <QWidget>
 
+class QWindow;
 class vtkRenderer;
 class vtkGenericOpenGLRenderWindow;
 
 namespace kneering::widgets {
 
-class VtkGlWidget : public QOpenGLWidget {
+class VtkGlWindow;
+
+class VtkGlWidget : public QWidget {
   Q_OBJECT
  public:
   explicit VtkGlWidget(QWidget* parent = nullptr);
@@ -23,8 +28,17 @@ class VtkGlWidget : public QOpenGLWidget {
   // Camera interaction (orbit: left drag, pan: middle or shift+left, zoom:
   // wheel or right drag). Off for the plots.
   void setInteractive(bool on);
+  // Schedules a render of the view (coalesced until the next frame).
+  void requestRender();
+  // Renders now and returns the view's pixels; null while it was never shown.
+  QImage grabFramebuffer();
+  // Makes the view's GL context current (for picking) / releases it.
+  void makeCurrent();
+  void doneCurrent();
   // Frames rendered since construction (benchmarks, tests).
   long framesRendered() const;
+  // The native GL window that receives the mouse (tests send events to it).
+  QWindow* glWindow() const;
 
   // The default surface format VTK needs (OpenGL 3.2 core, depth 24);
   // call before the QApplication is created.
@@ -36,23 +50,9 @@ class VtkGlWidget : public QOpenGLWidget {
   void clicked(int x, int y);
   void rendered();
 
- protected:
-  void initializeGL() override;
-  void resizeGL(int w, int h) override;
-  void paintGL() override;
-  void mousePressEvent(QMouseEvent* e) override;
-  void mouseMoveEvent(QMouseEvent* e) override;
-  void mouseReleaseEvent(QMouseEvent* e) override;
-  void wheelEvent(QWheelEvent* e) override;
-  void keyPressEvent(QKeyEvent* e) override;
-  void keyReleaseEvent(QKeyEvent* e) override;
-  void enterEvent(QEnterEvent* e) override;
-  void leaveEvent(QEvent* e) override;
-
  private:
-  void setEventPosition(const QPointF& pos, Qt::KeyboardModifiers mods, int repeat = 0);
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  VtkGlWindow* window_;  // owned by container_
+  QWidget* container_;
 };
 
 }  // namespace kneering::widgets

@@ -1,0 +1,105 @@
+// The GL host (VtkGlWidget: a QOpenGLWindow in a window container): what the
+// X server shows is what the view rendered, the view survives a floating
+// dock, and mouse events and tooltips reach it through the native window.
+#include <QDockWidget>
+#include <QPixmap>
+#include <QScreen>
+#include <QToolTip>
+#include <QWindow>
+#include <optional>
+
+#include "kneering/widgets/plots_view.hpp"
+#include "kneering/widgets/ring_view.hpp"
+#include "window_fixture.hpp"
+
+using namespace kneering;
+using kneering::test::WindowTest;
+
+namespace {
+int channel_distance(QRgb a, QRgb b) {
+  return std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))});
+}
+// Fraction of pixels of a and b (same size) within 8 levels per channel.
+double agreement(const QImage& a, const QImage& b) {
+  if (a.size() != b.size() || a.isNull()) return 0;
+  long same = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) same += channel_distance(a.pixel(x, y), b.pixel(x, y)) <= 8;
+  return static_cast<double>(same) / (static_cast<double>(a.width()) * a.height());
+}
+int distinct_colours(const QImage& image) {
+  QSet<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 5)
+    for (int x = 0; x < image.width(); x += 5) colours.insert(image.pixel(x, y));
+  return static_cast<int>(colours.size());
+}
+// Processes events until view has drawn a frame after `before`; false after 10 s.
+bool wait_for_frame(widgets::VtkGlWidget* view, long before) {
+  for (int i = 0; i < 1000 && view->framesRendered() <= before; ++i) QTest::qWait(10);
+  return view->framesRendered() > before;
+}
+// The X server's pixels of a widget (the screen, not a re-render).
+QImage on_screen(QWidget* w) {
+  const QPoint origin = w->mapToGlobal(QPoint(0, 0));
+  const QPixmap shot = w->screen()->grabWindow(0, origin.x(), origin.y(), w->width(), w->height());
+  return shot.toImage().convertToFormat(QImage::Format_RGB32);
+}
+}  // namespace
+
+TEST_F(WindowTest, TheScreenShowsWhatTheViewsRendered) {
+  for (widgets::VtkGlWidget* view : {static_cast<widgets::VtkGlWidget*>(window->ring_view()),
+                                     static_cast<widgets::VtkGlWidget*>(window->plots())}) {
+    const long before = view->framesRendered();
+    view->requestRender();
+    ASSERT_TRUE(wait_for_frame(view, before));
+    QTest::qWait(50);  // the swap reaches the server
+    const QImage screen = on_screen(view);
+    const QImage rendered = view->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    ASSERT_FALSE(rendered.isNull());
+    EXPECT_GT(distinct_colours(rendered), 20) << "the view rendered a nearly uniform image";
+    EXPECT_GT(agreement(screen, rendered), 0.99) << view->objectName().toStdString();
+  }
+}
+
+TEST_F(WindowTest, AFloatingPlotsDockStillRenders) {
+  auto* dock = window->findChild<QDockWidget*>("dock_plots");
+  ASSERT_NE(dock, nullptr);
+  widgets::PlotsView* plots = window->plots();
+  for (bool floating : {true, false}) {
+    dock->setFloating(floating);
+    if (floating) dock->resize(900, 320);
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(dock));
+    const long before = plots->framesRendered();
+    plots->requestRender();
+    ASSERT_TRUE(wait_for_frame(plots, before)) << "floating " << floating;
+    const QImage image = plots->grabFramebuffer();
+    ASSERT_FALSE(image.isNull()) << "floating " << floating;
+    EXPECT_EQ(image.size(), plots->size() * plots->devicePixelRatioF());
+    EXPECT_GT(distinct_colours(image), 20) << "floating " << floating;
+  }
+}
+
+TEST_F(WindowTest, AClickOnTheRingReachesThePickThroughTheNativeWindow) {
+  widgets::RingView* view = window->ring_view();
+  const auto& shape = window->last_good()->ring.shape;
+  const RodSample& target = shape[shape.size() / 3];
+  const QPoint at = view->project(target.position).toPoint();
+  ASSERT_TRUE(view->rect().contains(at));
+  std::optional<scene::RingPick> pick;
+  QObject::connect(view, &widgets::RingView::ring_picked, view, [&](const scene::RingPick& p) { pick = p; });
+  QTest::mouseClick(view->glWindow(), Qt::LeftButton, {}, at);
+  for (int i = 0; i < 500 && !pick; ++i) QTest::qWait(10);
+  ASSERT_TRUE(pick) << "no pick at " << at.x() << ", " << at.y();
+  // The nearest station to a pixel on the strip: within a few mm of arc length.
+  EXPECT_NEAR(pick->s, target.s, 4e-3);
+  EXPECT_FALSE(window->readouts()->text("pick_s").startsWith(QStringLiteral("–")));
+}
+
+TEST_F(WindowTest, TheViewShowsItsTooltipWhenThePointerRests) {
+  widgets::RingView* view = window->ring_view();
+  ASSERT_FALSE(view->toolTip().isEmpty());
+  QTest::mouseMove(view->glWindow(), QPoint(20, 20));
+  for (int i = 0; i < 300 && !QToolTip::isVisible(); ++i) QTest::qWait(10);
+  EXPECT_TRUE(QToolTip::isVisible());
+  EXPECT_EQ(QToolTip::text(), view->toolTip());
+}
