@@ -53,7 +53,7 @@ void write_scene_images(const std::filesystem::path& dir, ImageSize size) {
   const double theta = deg_to_rad(45);
   scene::SceneInput in{design, model.solve(theta), KneeModel::Pin, theta, ""};
   if (!in.ring.summary.IsSolutionUsable())
-    throw std::runtime_error("ring solve at theta = 45 deg did not converge: " + in.ring.summary.BriefReport());
+    throw RingSolveFailed("scene: ring solve failed at theta = 45 deg: " + in.ring.summary.BriefReport());
   in.status = in.ring.summary.BriefReport();
   scene::SceneOptions opt;
   opt.color = scene::ColorField::Twist;

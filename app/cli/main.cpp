@@ -6,6 +6,7 @@
 
 #include "cli_common.hpp"
 #include "kneering/errors.hpp"
+#include "kneering/study.hpp"
 
 #ifndef KNEERING_VERSION
 #define KNEERING_VERSION "unknown"
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
   } catch (const kneering::InvalidInput& e) {
     std::cerr << "kneering-cli: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const kneering::RingSolveFailed& e) {
+    std::cerr << "kneering-cli: not converged: " << e.what() << "\n";
+    return kExitNotConverged;
   } catch (const std::exception& e) {
     std::cerr << "kneering-cli: failed: " << e.what() << "\n";
     return kExitFailure;

@@ -50,7 +50,7 @@ class RingSolveFailed : public std::runtime_error {
 const std::vector<std::string>& figure_ids();
 
 // Computes one figure. Throws InvalidInput for an unknown id (listing the ids)
-// and std::runtime_error naming theta and the residual if a ring solve fails.
+// and RingSolveFailed naming theta and the residual if a ring solve fails.
 FigureData make_figure(std::string_view id, const StudySettings& settings = {},
                        const SweepProgress& progress = {});
 

@@ -162,7 +162,7 @@ bool FigureFrame::Paint(vtkContext2D* painter) {
 
 void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) {
   const double fs = style.font_scale;
-  chart->SetTitle(panel.title);
+  chart->SetTitle(panel.title.empty() ? panel.title : panel.title + "\n ");
   style_text(chart->GetTitleProperties(), 18 * fs);
   chart->GetTitleProperties()->SetBold(true);
   const std::pair<int, const std::string*> axes[2] = {{vtkAxis::BOTTOM, &panel.x_label},
