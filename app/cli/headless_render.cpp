@@ -49,12 +49,15 @@ std::vector<unsigned char> render_figure_png(const FigureData& fig, ImageSize si
   scene::ChartStyle style;
   style.font_scale = font_scale_for(size);
   scene::build_figure(view->GetScene(), fig, style);
-  auto png = win.render_png(2);  // the second pass applies equal axes (charts.hpp)
+  scene::render_settled(win.window(), view->GetScene());
+  auto png = win.render_png(0);
   if (layout) {
     nlohmann::json panels = nlohmann::json::array();
     for (const auto& p : scene::figure_layout(view->GetScene()))
       panels.push_back({{"plot", {p.plot[0], p.plot[1], p.plot[2], p.plot[3]}},
-                        {"legend", {p.legend[0], p.legend[1], p.legend[2], p.legend[3]}}});
+                        {"legend", {p.legend[0], p.legend[1], p.legend[2], p.legend[3]}},
+                        {"axes", {p.axes[0], p.axes[1], p.axes[2], p.axes[3]}},
+                        {"legend_inside", p.legend_inside}});
     *layout = {{"width", size.width}, {"height", size.height}, {"panels", panels}};
   }
   view->GetScene()->ClearItems();

@@ -21,7 +21,7 @@ class OffscreenWindow {
   OffscreenWindow& operator=(const OffscreenWindow&) = delete;
 
   vtkGenericOpenGLRenderWindow* window() { return window_; }
-  // Renders the window `passes` times and returns the image as PNG bytes.
+  // Renders the window `passes` times (0: as last rendered) and returns the image as PNG bytes.
   std::vector<unsigned char> render_png(int passes = 1);
 
  private:

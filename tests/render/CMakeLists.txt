@@ -17,7 +17,7 @@ kneering_add_gtest(test_figures_cli SOURCES test_figures_cli.cpp
 # in-place updates, move_marker): the test links libOSMesa first and carries
 # the routing of kneering-cli, exactly as kneering-cli does.
 kneering_add_gtest(test_scene_osmesa
-  SOURCES test_scene_pick.cpp test_chart_marker.cpp
+  SOURCES test_scene_pick.cpp test_charts.cpp
           ${PROJECT_SOURCE_DIR}/app/cli/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/osmesa_context.cpp
   LIBS ${OSMESA_LIBRARY} kneering::scene kneering_png_image LABELS render)
 target_include_directories(test_scene_osmesa PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)

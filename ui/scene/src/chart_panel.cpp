@@ -71,6 +71,13 @@ void PanelChart::SetExactX(double x0, double x1, double min_px) {
   ax->SetRange(x0, x1);
 }
 
+void PanelChart::SetNiceY(double y0, double y1, double min_px) {
+  nice_y_ = std::isfinite(y0) && std::isfinite(y1) && y1 >= y0;
+  y_range_[0] = y0, y_range_[1] = y1;
+  y_tick_min_px_ = min_px;
+  y_ticks_.clear();
+}
+
 bool PanelChart::Paint(vtkContext2D* painter) {
   // vtkChartMatrix puts the axes on the cell's edges; keep the axis labels,
   // titles and the outside legend inside the cell instead.
@@ -117,17 +124,21 @@ bool PanelChart::Paint(vtkContext2D* painter) {
     ax->SetBehavior(vtkAxis::FIXED);
     ax->SetRange(x_range_[0], x_range_[1]);
   }
-  if (GetShowLegend()) {
-    // The legend stays outside the plot: on the right, or, when that would
-    // leave a narrow panel (the GUI's plots dock) too little plot width,
-    // centred above the plot.
-    vtkChartLegend* legend = GetLegend();
-    legend->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-    legend->SetVerticalAlignment(vtkChartLegend::TOP);
-    const float cell_w = GetSize().GetWidth();
-    const vtkRectf r = legend->GetBoundingRect(painter);
-    if (cell_w > 0 && r.GetWidth() > 0.3f * cell_w) legend->SetHorizontalAlignment(vtkChartLegend::CENTER);
+  if (nice_y_) {
+    const double plot_h = std::max(10.0, static_cast<double>(this->Point2[1] - this->Point1[1]));
+    const int intervals = std::clamp(static_cast<int>(plot_h / y_tick_min_px_), 2, 10);  // 10: a readable figure
+    const std::vector<double> ticks = nice_ticks(y_range_[0], y_range_[1], intervals);
+    vtkAxis* ax = GetAxis(vtkAxis::LEFT);
+    if (ticks != y_ticks_) {
+      auto positions = vtkSmartPointer<vtkDoubleArray>::New();
+      for (double t : ticks) positions->InsertNextValue(t);
+      ax->SetCustomTickPositions(positions);
+      y_ticks_ = ticks;
+    }
+    ax->SetBehavior(vtkAxis::FIXED);
+    ax->SetRange(ticks.front(), ticks.back());
   }
+  if (GetShowLegend()) PlaceLegend(painter);
   const bool ok = vtkChartXY::Paint(painter);
   layout.plot[0] = this->Point1[0], layout.plot[1] = this->Point1[1];
   layout.plot[2] = this->Point2[0], layout.plot[3] = this->Point2[1];
@@ -135,7 +146,12 @@ bool PanelChart::Paint(vtkContext2D* painter) {
     const vtkRectf r = GetLegend()->GetBoundingRect(painter);
     layout.legend[0] = r.GetX(), layout.legend[1] = r.GetY();
     layout.legend[2] = r.GetX() + r.GetWidth(), layout.legend[3] = r.GetY() + r.GetHeight();
+    layout.legend_inside = GetLegend()->GetInline();
   }
+  vtkAxis* xa = GetAxis(vtkAxis::BOTTOM);
+  vtkAxis* ya = GetAxis(vtkAxis::LEFT);
+  layout.axes[0] = xa->GetMinimum(), layout.axes[1] = xa->GetMaximum();
+  layout.axes[2] = ya->GetMinimum(), layout.axes[3] = ya->GetMaximum();
   painted = true;
   return ok;
 }
@@ -158,6 +174,71 @@ bool FigureFrame::Paint(vtkContext2D* painter) {
     painter->DrawString(1.2f * static_cast<float>(note_size),
                         0.5f * line + line * static_cast<float>(notes.size() - 1 - i), notes[i].c_str());
   return true;
+}
+
+// True if no data point falls in the legend's box at that inside corner of
+// the plot (the layout of the previous paint), with a margin of a few pixels.
+bool PanelChart::CornerIsEmpty(int horizontal, int vertical, const vtkRectf& r) const {
+  const double px0 = this->Point1[0], py0 = this->Point1[1], px1 = this->Point2[0], py1 = this->Point2[1];
+  vtkAxis* xa = const_cast<PanelChart*>(this)->GetAxis(vtkAxis::BOTTOM);
+  vtkAxis* ya = const_cast<PanelChart*>(this)->GetAxis(vtkAxis::LEFT);
+  const double ax0 = xa->GetMinimum(), ax1 = xa->GetMaximum(), ay0 = ya->GetMinimum(), ay1 = ya->GetMaximum();
+  const double pad = 8;  // the legend's own inset plus a few pixels of slack
+  const double w = r.GetWidth() + 2 * pad, h = r.GetHeight() + 2 * pad;
+  if (!(px1 - px0 > w && py1 - py0 > h && ax1 > ax0 && ay1 > ay0)) return false;
+  const double lx0 = horizontal == vtkChartLegend::LEFT ? px0 : px1 - w;
+  const double ly0 = vertical == vtkChartLegend::BOTTOM ? py0 : py1 - h;
+  return std::none_of(points.begin(), points.end(), [&](const std::array<double, 2>& p) {
+    const double x = px0 + (p[0] - ax0) / (ax1 - ax0) * (px1 - px0);
+    const double y = py0 + (p[1] - ay0) / (ay1 - ay0) * (py1 - py0);
+    return x >= lx0 && x <= lx0 + w && y >= ly0 && y <= ly0 + h;
+  });
+}
+
+// The legend stays off the data: on the right of the plot; where that would
+// leave a narrow panel (the GUI's plots dock) too little plot width, inside
+// the plot in a corner over no data point; failing that, centred above it.
+void PanelChart::PlaceLegend(vtkContext2D* painter) {
+  vtkChartLegend* legend = GetLegend();
+  legend->SetInline(false);
+  legend->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  legend->SetVerticalAlignment(vtkChartLegend::TOP);
+  const float cell_w = GetSize().GetWidth();
+  const vtkRectf r = legend->GetBoundingRect(painter);
+  if (!(cell_w > 0 && r.GetWidth() > 0.3f * cell_w)) {
+    legend_mode_ = LegendMode::Beside;
+    return;
+  }
+  constexpr int kCorners[4][2] = {{vtkChartLegend::RIGHT, vtkChartLegend::TOP},
+                                  {vtkChartLegend::LEFT, vtkChartLegend::TOP},
+                                  {vtkChartLegend::RIGHT, vtkChartLegend::BOTTOM},
+                                  {vtkChartLegend::LEFT, vtkChartLegend::BOTTOM}};
+  switch (legend_mode_) {
+    case LegendMode::Beside:  // probe: lay the plot out as with an inside legend
+      legend_mode_ = LegendMode::Probe;
+      legend->SetInline(true);
+      return;
+    case LegendMode::Probe:
+      legend_mode_ = LegendMode::Above;
+      for (const auto& c : kCorners)
+        if (CornerIsEmpty(c[0], c[1], r)) {
+          legend_mode_ = LegendMode::Corner;
+          corner_[0] = c[0], corner_[1] = c[1];
+          break;
+        }
+      break;
+    case LegendMode::Corner:  // the data moved under it (a resize): above for good
+      if (!CornerIsEmpty(corner_[0], corner_[1], r)) legend_mode_ = LegendMode::Above;
+      break;
+    case LegendMode::Above: break;
+  }
+  if (legend_mode_ == LegendMode::Corner) {
+    legend->SetInline(true);
+    legend->SetHorizontalAlignment(corner_[0]);
+    legend->SetVerticalAlignment(corner_[1]);
+  } else {
+    legend->SetHorizontalAlignment(vtkChartLegend::CENTER);
+  }
 }
 
 void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) {
@@ -193,6 +274,7 @@ void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) 
       if (auto* pts = vtkPlotPoints::SafeDownCast(plot)) pts->SetMarkerSize(static_cast<float>(8 * fs));
     for (size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      chart->points.push_back({s.x[i], s.y[i]});
       b[0] = std::min(b[0], s.x[i]), b[1] = std::max(b[1], s.x[i]);
       b[2] = std::min(b[2], s.y[i]), b[3] = std::max(b[3], s.y[i]);
     }
@@ -217,9 +299,10 @@ void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) 
   // "nice" 150 or 200 deg for data on 0-120 deg in narrow panels).
   if (!panel.equal_axes && b[0] < b[1] && panel.x_label.rfind("theta", 0) == 0)
     chart->SetExactX(b[0], b[1], 70 * fs);
+  if (!panel.equal_axes && b[2] <= b[3]) chart->SetNiceY(b[2], b[3], 30 * fs);
   chart->SetShowLegend(!panel.series.empty());
   vtkChartLegend* legend = chart->GetLegend();
-  legend->SetInline(false);
+  legend->SetInline(false);  // PanelChart::PlaceLegend may move it inside
   legend->SetHorizontalAlignment(vtkChartLegend::RIGHT);
   legend->SetVerticalAlignment(vtkChartLegend::TOP);
   legend->SetLabelSize(static_cast<int>(std::lround(15 * fs)));

@@ -4,7 +4,9 @@
 #include <vtkContextItem.h>
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
+#include <vtkRect.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -27,21 +29,37 @@ class PanelChart : public vtkChartXY {
   // the ticks are multiples of a round step that divides it, spaced to fit
   // the plot width (labels at least min_px apart).
   void SetExactX(double x0, double x1, double min_px);
+  // The value axis: round ticks (nice_ticks) enclosing [y0, y1], labels at
+  // least min_px apart in the plot height of the previous layout.
+  void SetNiceY(double y0, double y1, double min_px);
   int panel_index = 0;
   bool painted = false;
   vtkSmartPointer<vtkTable> marker;  // the vertical line's (x, y) table, if any
+  std::vector<std::array<double, 2>> points;  // the series' data points (legend placement)
   PanelLayout layout;  // of the last paint
 
  protected:
   PanelChart() = default;
 
  private:
+  void PlaceLegend(vtkContext2D* painter);
+  bool CornerIsEmpty(int horizontal, int vertical, const vtkRectf& legend) const;
+  // Narrow panels: a probe paint puts the legend inside (every inside corner
+  // gives the same plot area), the next picks an empty corner or goes above
+  // for good, so the layout settles.
+  enum class LegendMode { Beside, Probe, Corner, Above };
+  LegendMode legend_mode_ = LegendMode::Beside;
+  int corner_[2] = {0, 0};  // vtkChartLegend alignments of the chosen corner
   bool equal_ = false;
   double bounds_[4] = {0, 1, 0, 1};  // xmin, xmax, ymin, ymax of the data, padded
   bool exact_x_ = false;
   double x_range_[2] = {0, 1};
   double tick_min_px_ = 40;
   double tick_step_ = 0;  // of the custom ticks last set
+  bool nice_y_ = false;
+  double y_range_[2] = {0, 1};
+  double y_tick_min_px_ = 30;
+  std::vector<double> y_ticks_;  // the custom ticks last set
 };
 
 // The figure title above the grid and the notes below it.

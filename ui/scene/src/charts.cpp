@@ -5,10 +5,12 @@
 #include <vtkChartMatrix.h>
 #include <vtkAbstractArray.h>
 #include <vtkContextScene.h>
+#include <vtkRenderWindow.h>
 #include <vtkTable.h>
 #include <vtkVariant.h>
 #include <vtkVector.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -16,6 +18,25 @@
 #include "chart_panel.hpp"
 
 namespace kneering::scene {
+
+std::vector<double> nice_ticks(double lo, double hi, int max_intervals) {
+  max_intervals = std::max(1, max_intervals);
+  if (!(hi > lo)) {  // a constant (or empty) series: one unit of its magnitude around it
+    const double half = lo != 0 && std::isfinite(lo) ? std::pow(10.0, std::floor(std::log10(std::abs(lo)))) : 1.0;
+    return nice_ticks(lo - half, lo + half, max_intervals);
+  }
+  const double raw = (hi - lo) / max_intervals;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  std::vector<double> ticks;
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0, 20.0}) {
+    const double step = m * mag;
+    const double first = std::floor(lo / step + 1e-9), last = std::ceil(hi / step - 1e-9);
+    if (last - first > max_intervals + 1e-9) continue;
+    for (double k = first; k <= last + 0.5; ++k) ticks.push_back(k == 0 ? 0.0 : k * step);
+    return ticks;
+  }
+  return {lo, hi};  // unreachable: 20 x mag >= 2 x raw always fits
+}
 
 void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyle& style) {
   scene->ClearItems();
@@ -93,6 +114,18 @@ std::vector<PanelLayout> figure_layout(vtkContextScene* scene) {
     out[i] = chart->layout;
   });
   return out;
+}
+
+int render_settled(vtkRenderWindow* window, vtkContextScene* scene, int max_passes) {
+  window->Render();
+  int passes = 1;
+  while (passes < max_passes) {
+    const std::vector<PanelLayout> before = figure_layout(scene);
+    window->Render();
+    ++passes;
+    if (figure_layout(scene) == before) break;
+  }
+  return passes;
 }
 
 }  // namespace kneering::scene

@@ -267,7 +267,8 @@ void MainWindow::on_sweep_finished(SweepDataPtr d, const QString& error) {
 
 bool MainWindow::idle() const {
   const bool solved = last_result_ && last_result_->id == last_request_ && !worker_->busy();
-  const bool drawn = !last_good_ || !view_->isVisible() || view_->framesRendered() > frames_at_result_;
+  const bool drawn = (!last_good_ || !view_->isVisible() || view_->framesRendered() > frames_at_result_) &&
+                     (!plots_->isVisible() || plots_->drawn());
   return solved && drawn && !sweeper_->running() && !sweep_timer_->isActive();
 }
 

@@ -5,6 +5,7 @@
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <utility>
 
 #include "kneering/scene/charts.hpp"
@@ -13,6 +14,7 @@ namespace kneering::widgets {
 
 namespace {
 constexpr double kFontScale = 0.7;  // the charts' fonts are sized for 1600 px images; the dock is ~650 px
+constexpr int kSettleRenders = 5;   // at most this many renders of a rebuilt figure to a stable layout
 }
 
 struct PlotsView::Impl {
@@ -26,11 +28,10 @@ PlotsView::PlotsView(QWidget* parent) : VtkGlWidget(parent), impl_(std::make_uni
   impl_->renderer->AddActor(impl_->actor);
   impl_->actor->GetScene()->SetRenderer(impl_->renderer);
   addRenderer(impl_->renderer);
-  // The charts fit their theta ticks to the previous layout: a rebuilt figure
-  // is drawn a second time to be exact (ui/scene/src/chart_panel.hpp).
-  connect(this, &VtkGlWidget::rendered, this, [this] {
-    if (std::exchange(settle_, false)) requestRender();
-  });
+  // The charts fit their ticks and legend to the previous layout
+  // (ui/scene/src/chart_panel.hpp): a rebuilt figure is drawn again until its
+  // layout stops changing.
+  connect(this, &VtkGlWidget::rendered, this, &PlotsView::settle);
   setToolTip(tr("Sweep of the current design over 0-120 deg; the vertical line is the current theta. "
                 "Solid: with the ring, dashed: without."));
 }
@@ -48,11 +49,26 @@ void PlotsView::set_marker(double theta_deg) {
   marker_ = theta_deg;
   if (!fig_) return;
   // Moving the line is cheap; a rebuild is needed only for the first marker.
-  if (had_marker && scene::move_marker(impl_->actor->GetScene(), theta_deg))
+  if (had_marker && scene::move_marker(impl_->actor->GetScene(), theta_deg)) {
+    drawn_at_ = std::max(drawn_at_, framesRendered() + 1);
     requestRender();
-  else
+  } else
     rebuild();
 }
+
+void PlotsView::settle() {
+  if (settle_left_ == 0) return;
+  auto layout = scene::figure_layout(impl_->actor->GetScene());
+  if (layout != layout_ && --settle_left_ > 0) {
+    layout_ = std::move(layout);
+    requestRender();
+    return;
+  }
+  settle_left_ = 0;
+  drawn_at_ = framesRendered();
+}
+
+bool PlotsView::drawn() const { return settle_left_ == 0 && framesRendered() >= drawn_at_; }
 
 void PlotsView::set_visible_panels(std::vector<int> panels) {
   visible_ = std::move(panels);
@@ -70,7 +86,8 @@ void PlotsView::rebuild() {
       if (i >= 0 && i < static_cast<int>(fig_->panels.size())) shown.panels.push_back(fig_->panels[std::size_t(i)]);
   }
   scene::build_figure(impl_->actor->GetScene(), shown, style);
-  settle_ = true;
+  settle_left_ = kSettleRenders;
+  layout_.clear();
   requestRender();
 }
 

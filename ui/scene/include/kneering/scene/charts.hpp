@@ -8,6 +8,7 @@
 #include "kneering/figure_data.hpp"
 
 class vtkContextScene;
+class vtkRenderWindow;
 
 namespace kneering::scene {
 
@@ -19,6 +20,12 @@ struct ChartStyle {
 // Replaces the content of `scene` with the panels of fig laid out in a grid.
 void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyle& style = {});
 
+// Round tick positions for an axis showing [lo, hi]: equally spaced by a step
+// of 1, 2, 2.5 or 5 x 10^k, the smallest that needs at most max_intervals
+// intervals; the first tick is <= lo and the last >= hi. Two ticks around lo
+// if hi <= lo. Used for the value axes of every chart.
+std::vector<double> nice_ticks(double lo, double hi, int max_intervals);
+
 // Moves the marker line of every panel built with ChartStyle::marker_x to x
 // (no rebuild: the GUI calls it on every frame of a drag). False if the
 // figure on scene has no marker.
@@ -29,9 +36,17 @@ bool move_marker(vtkContextScene* scene, double x);
 struct PanelLayout {
   double plot[4] = {0, 0, 0, 0};    // x0, y0, x1, y1
   double legend[4] = {0, 0, 0, 0};  // x0, y0, x1, y1; all zero without a legend
+  double axes[4] = {0, 1, 0, 1};    // data shown: x min, x max, y min, y max
+  bool legend_inside = false;       // in a corner of the plot over no data point
+  bool operator==(const PanelLayout&) const = default;
 };
 // One entry per panel of the figure last built on scene, in panel order
 // (empty before the first render).
 std::vector<PanelLayout> figure_layout(vtkContextScene* scene);
+
+// The charts fit equal axes, ticks and the legend to the previous layout:
+// renders window until the layout of the figure on scene stops changing, at
+// most max_passes times. Returns the number of renders.
+int render_settled(vtkRenderWindow* window, vtkContextScene* scene, int max_passes = 5);
 
 }  // namespace kneering::scene

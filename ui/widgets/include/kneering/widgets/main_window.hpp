@@ -48,7 +48,8 @@ class MainWindow : public QMainWindow {
   state::SweepData const* sweep() const { return sweep_.get(); }
   QString status_text() const;
 
-  // No solve pending and no sweep running, and the view shows the last result.
+  // No solve pending and no sweep running, and the view and the plots show
+  // the last result.
   bool idle() const;
   // Processes events until idle() and the plot marker is drawn, or timeout;
   // false on timeout.

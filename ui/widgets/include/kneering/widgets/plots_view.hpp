@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "kneering/figure_data.hpp"
+#include "kneering/scene/charts.hpp"
 #include "kneering/widgets/vtk_gl_widget.hpp"
 
 class vtkContextActor;
@@ -21,6 +22,9 @@ class PlotsView : public VtkGlWidget {
   // Which panels of the figure to draw (indices; empty = all).
   void set_visible_panels(std::vector<int> panels);
   bool has_figure() const { return fig_.has_value(); }
+  // The last figure or marker change is on screen (a rebuilt figure takes a
+  // few frames: the charts fit their ticks and legend to the previous layout).
+  bool drawn() const;
 
  private:
   void rebuild();
@@ -29,7 +33,10 @@ class PlotsView : public VtkGlWidget {
   std::optional<FigureData> fig_;
   std::optional<double> marker_;
   std::vector<int> visible_;
-  bool settle_ = false;  // a second render is due after a rebuild
+  void settle();
+  int settle_left_ = 0;                   // renders left to reach a stable layout
+  std::vector<scene::PanelLayout> layout_;  // of the previous render while settling
+  long drawn_at_ = 0;                     // framesRendered() when the last change is drawn
 };
 
 }  // namespace kneering::widgets

@@ -1,0 +1,214 @@
+// The charts' helpers: nice_ticks (round value-axis ticks), and move_marker
+// (the GUI moves the plots' theta line during a drag): a figure whose marker
+// was moved draws what a figure built with the marker there draws, rendered
+// headless through OSMesa.
+#include <gtest/gtest.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "kneering/scene/charts.hpp"
+#include "osmesa_context.hpp"
+#include "png_image.hpp"
+
+namespace kneering::scene {
+namespace {
+
+FigureData two_panels() {
+  FigureData fig;
+  fig.id = "marker_test";
+  fig.title = "marker";
+  for (int p = 0; p < 2; ++p) {
+    Panel panel;
+    panel.title = p == 0 ? "sine" : "square";
+    panel.x_label = "theta (deg)";
+    panel.y_label = "y (1)";
+    Series s;
+    s.name = "y";
+    for (int i = 0; i <= 120; ++i) {
+      s.x.push_back(i);
+      s.y.push_back(p == 0 ? std::sin(i * 0.05) : 1e-4 * i * i);
+    }
+    panel.series.push_back(s);
+    fig.panels.push_back(panel);
+  }
+  return fig;
+}
+
+// The figure drawn with its marker at build_at, then (if move_to is given)
+// moved there, as PNG bytes.
+std::vector<unsigned char> draw(cli::OffscreenWindow& win, double build_at, std::optional<double> move_to = {}) {
+  vtkNew<vtkRenderer> ren;
+  ren->SetBackground(1, 1, 1);
+  vtkNew<vtkContextActor> actor;
+  ren->AddActor(actor);
+  actor->GetScene()->SetRenderer(ren);
+  ChartStyle style;
+  style.marker_x = build_at;
+  build_figure(actor->GetScene(), two_panels(), style);
+  win.window()->AddRenderer(ren);
+  auto png = win.render_png(2);  // the theta ticks fit the plot width of the previous layout
+  if (move_to) {
+    EXPECT_TRUE(move_marker(actor->GetScene(), *move_to));
+    png = win.render_png();
+  }
+  win.window()->RemoveRenderer(ren);
+  return png;
+}
+
+// Properties of nice_ticks on many ranges: enclosing, equally spaced by a
+// 1-2-2.5-5 step, on multiples of it, within the interval budget, and the
+// smallest such step (the next smaller candidate would need more intervals).
+TEST(NiceTicks, RoundEnclosingAndTheFinestThatFits) {
+  const double mantissas[] = {1, 2, 2.5, 5};
+  auto smaller_step = [&](double step) {
+    const double mag = std::pow(10.0, std::floor(std::log10(step) + 1e-6));
+    const double m = step / mag;
+    for (int i = 3; i >= 0; --i)
+      if (mantissas[i] < m - 1e-6) return mantissas[i] * mag;
+    return 5 * mag / 10;
+  };
+  auto intervals = [](double lo, double hi, double step) {
+    return std::ceil(hi / step - 1e-9) - std::floor(lo / step + 1e-9);
+  };
+  int checked = 0;
+  for (double lo : {-38.0, -2.4, -0.0137, 0.0, 0.3, 7.0, 1234.5})
+    for (double span : {1e-3, 0.047, 1.0, 3.3, 35.6, 600.0, 12345.0})
+      for (int budget = 2; budget <= 12; ++budget) {
+        const double hi = lo + span;
+        const std::vector<double> t = nice_ticks(lo, hi, budget);
+        ASSERT_GE(t.size(), 2u);
+        const double measured = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+        // The step is 1, 2, 2.5 or 5 x 10^k (measured loses digits when |lo| >> span).
+        const double mag = std::pow(10.0, std::floor(std::log10(measured) + 1e-6));
+        double step = 0;
+        for (double c : mantissas)
+          if (std::abs(measured / mag - c) < 1e-6 * c) step = c * mag;
+        ASSERT_GT(step, 0) << "step " << measured << " is not 1, 2, 2.5 or 5 x 10^k";
+        EXPECT_LE(t.front(), lo + 1e-12 * std::abs(lo));
+        EXPECT_GE(t.back(), hi - 1e-12 * std::abs(hi));
+        EXPECT_LE(static_cast<int>(t.size()) - 1, budget) << lo << " " << hi;
+        for (size_t i = 1; i < t.size(); ++i) EXPECT_NEAR(t[i] - t[i - 1], step, 1e-6 * step);
+        for (double v : t) EXPECT_NEAR(v / step, std::round(v / step), 1e-6 * (1 + std::abs(v / step)) * 1e-3);
+        EXPECT_GT(intervals(lo, hi, smaller_step(step)), budget) << "a finer step fits: " << lo << " " << hi;
+        ++checked;
+      }
+  EXPECT_EQ(checked, 7 * 7 * 11);
+}
+
+// Worked by hand: f_n of Fig. 10 spans about [-38, -2.4] N; with 8 intervals
+// the raw step 4.45 rounds up to 5 (2.5 would need 16), so -40, -35, ..., 0.
+TEST(NiceTicks, Fig10ForceAxis) {
+  const std::vector<double> t = nice_ticks(-38, -2.4, 8);
+  ASSERT_EQ(t.size(), 9u);
+  EXPECT_DOUBLE_EQ(t.front(), -40);
+  EXPECT_DOUBLE_EQ(t.back(), 0);
+  EXPECT_DOUBLE_EQ(t[1] - t[0], 5);
+}
+
+TEST(NiceTicks, AConstantSeriesGetsARangeAroundIt) {
+  for (double c : {0.0, 3.0, -0.02}) {
+    const std::vector<double> t = nice_ticks(c, c, 6);
+    ASSERT_GE(t.size(), 2u);
+    EXPECT_LT(t.front(), c);
+    EXPECT_GT(t.back(), c);
+  }
+}
+
+TEST(ChartMarker, AMovedMarkerDrawsWhatABuiltOneDraws) {
+  cli::OffscreenWindow win(640, 300);
+  const auto built_at_30 = draw(win, 30);
+  const auto built_at_75 = draw(win, 75);
+  const auto moved_to_75 = draw(win, 30, 75.0);
+  // The line is a few hundred pixels: moving it must change the image...
+  EXPECT_GT(test::differing_pixels(built_at_30, built_at_75), 100);
+  // ...to the image of the figure built with the marker there.
+  const long differing = test::differing_pixels(moved_to_75, built_at_75);
+  if (differing > 0) {
+    const std::string base = test::test_output_dir("chart_marker") + "/marker_75";
+    std::ofstream(base + "_moved.png", std::ios::binary)
+        .write(reinterpret_cast<const char*>(moved_to_75.data()), static_cast<std::streamsize>(moved_to_75.size()));
+    std::ofstream(base + "_built.png", std::ios::binary)
+        .write(reinterpret_cast<const char*>(built_at_75.data()), static_cast<std::streamsize>(built_at_75.size()));
+  }
+  EXPECT_EQ(differing, 0) << "see " << test::test_output_dir("chart_marker") << "/marker_75_{moved,built}.png";
+}
+
+// Three panels in a 640 px wide image at the GUI's font scale: too narrow for
+// a legend on the right, so it goes inside the plot, in a corner over no data
+// point, and above the plot when every corner has data.
+TEST(ChartLegend, NarrowPanelsKeepTheLegendOffTheData) {
+  FigureData fig;
+  fig.id = "legend_test";
+  auto panel = [](const char* title, auto f) {
+    Panel p;
+    p.title = title;
+    p.x_label = "theta (deg)";
+    p.y_label = "y (1)";
+    for (const char* name : {"first series", "second series", "third series"}) {
+      Series s;
+      s.name = std::string(name) + " " + title;  // distinct names: a legend per panel
+      for (int i = 0; i <= 120; ++i) s.x.push_back(i), s.y.push_back(f(i, s.name.size()));
+      p.series.push_back(s);
+    }
+    return p;
+  };
+  // Rising curves: the bottom-right corner is empty.
+  fig.panels.push_back(panel("rising", [](int i, size_t n) { return 1e-4 * i * i + 1e-3 * static_cast<double>(n); }));
+  // A curve that visits all four corners: no corner is empty.
+  fig.panels.push_back(panel("everywhere", [](int i, size_t n) {
+    return (i % 40 < 20 ? 1.0 : -1.0) * (n % 2 == 0 ? 1.0 : 0.5);
+  }));
+  cli::OffscreenWindow win(640, 320);
+  vtkNew<vtkRenderer> ren;
+  ren->SetBackground(1, 1, 1);
+  vtkNew<vtkContextActor> actor;
+  ren->AddActor(actor);
+  actor->GetScene()->SetRenderer(ren);
+  win.window()->AddRenderer(ren);
+  ChartStyle style;
+  style.font_scale = 0.7;
+  build_figure(actor->GetScene(), fig, style);
+  const int passes = render_settled(win.window(), actor->GetScene());
+  EXPECT_LT(passes, 5) << "the layout did not settle";
+  const std::vector<PanelLayout> layout = figure_layout(actor->GetScene());
+  ASSERT_EQ(layout.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    const PanelLayout& l = layout[k];
+    ASSERT_GT(l.legend[2], l.legend[0]) << "panel " << k << " has no legend";
+    if (l.legend_inside) {
+      EXPECT_GE(l.legend[0], l.plot[0] - 1);
+      EXPECT_LE(l.legend[2], l.plot[2] + 1);
+      EXPECT_GE(l.legend[1], l.plot[1] - 1);
+      EXPECT_LE(l.legend[3], l.plot[3] + 1);
+      for (const Series& s : fig.panels[k].series)
+        for (size_t i = 0; i < s.x.size(); ++i) {
+          const double x = l.plot[0] + (s.x[i] - l.axes[0]) / (l.axes[1] - l.axes[0]) * (l.plot[2] - l.plot[0]);
+          const double y = l.plot[1] + (s.y[i] - l.axes[2]) / (l.axes[3] - l.axes[2]) * (l.plot[3] - l.plot[1]);
+          EXPECT_FALSE(x >= l.legend[0] && x <= l.legend[2] && y >= l.legend[1] && y <= l.legend[3])
+              << "panel " << k << ": the legend hides (" << s.x[i] << ", " << s.y[i] << ")";
+        }
+    } else {
+      EXPECT_GE(l.legend[1], l.plot[3] - 1) << "panel " << k << ": an outside legend goes above the plot";
+    }
+  }
+  EXPECT_TRUE(layout[0].legend_inside) << "the rising panel has an empty corner";
+  EXPECT_FALSE(layout[1].legend_inside) << "every corner of the second panel has data";
+  win.window()->RemoveRenderer(ren);
+}
+
+TEST(ChartMarker, AFigureWithoutMarkerSaysSo) {
+  vtkNew<vtkContextActor> actor;
+  build_figure(actor->GetScene(), two_panels(), ChartStyle{});
+  EXPECT_FALSE(move_marker(actor->GetScene(), 40));
+}
+
+}  // namespace
+}  // namespace kneering::scene
