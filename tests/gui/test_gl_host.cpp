@@ -103,3 +103,38 @@ TEST_F(WindowTest, TheViewShowsItsTooltipWhenThePointerRests) {
   EXPECT_TRUE(QToolTip::isVisible());
   EXPECT_EQ(QToolTip::text(), view->toolTip());
 }
+
+// The plots' dash-dot marker stands at the shown theta, and moves with it.
+TEST_F(WindowTest, ThePlotsMarkerFollowsTheta) {
+  widgets::PlotsView* plots = window->plots();
+  for (double theta : {30.0, 90.0}) {
+    state::DesignState s = window->state();
+    s.theta_deg = theta;
+    window->set_state(s);
+    ASSERT_TRUE(window->wait_until_idle(kneering::test::kSettleMs));
+    const QImage image = plots->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    const std::vector<scene::PanelLayout> panels = plots->layout();
+    ASSERT_FALSE(panels.empty());
+    for (size_t k = 0; k < panels.size(); ++k) {
+      const scene::PanelLayout& p = panels[k];
+      const double x = p.plot[0] + (theta - p.axes[0]) / (p.axes[1] - p.axes[0]) * (p.plot[2] - p.plot[0]);
+      // The marker's grey (90, 90, 90) in the columns around x, down the plot.
+      auto grey_rows = [&](int column) {
+        int n = 0;
+        for (int y = static_cast<int>(p.plot[1]) + 2; y < static_cast<int>(p.plot[3]) - 2; ++y) {
+          const QRgb c = image.pixel(column, image.height() - 1 - y);
+          n += std::abs(qRed(c) - 90) < 30 && std::abs(qGreen(c) - 90) < 30 && std::abs(qBlue(c) - 90) < 30;
+        }
+        return n;
+      };
+      int at = 0, away = 0;
+      for (int dx = -2; dx <= 2; ++dx) at = std::max(at, grey_rows(static_cast<int>(std::lround(x)) + dx));
+      const double other = theta == 30.0 ? 90.0 : 30.0;
+      const double x_other = p.plot[0] + (other - p.axes[0]) / (p.axes[1] - p.axes[0]) * (p.plot[2] - p.plot[0]);
+      for (int dx = -2; dx <= 2; ++dx) away = std::max(away, grey_rows(static_cast<int>(std::lround(x_other)) + dx));
+      const int height = static_cast<int>(p.plot[3] - p.plot[1]);
+      EXPECT_GT(at, height / 4) << "panel " << k << ": no marker at theta = " << theta;
+      EXPECT_LT(away, height / 8) << "panel " << k << ": a marker left at theta = " << other;
+    }
+  }
+}

@@ -68,6 +68,8 @@ void PlotsView::settle() {
   drawn_at_ = framesRendered();
 }
 
+std::vector<scene::PanelLayout> PlotsView::layout() const { return scene::figure_layout(impl_->actor->GetScene()); }
+
 bool PlotsView::drawn() const { return settle_left_ == 0 && framesRendered() >= drawn_at_; }
 
 void PlotsView::set_visible_panels(std::vector<int> panels) {

@@ -25,6 +25,9 @@ class PlotsView : public VtkGlWidget {
   // The last figure or marker change is on screen (a rebuilt figure takes a
   // few frames: the charts fit their ticks and legend to the previous layout).
   bool drawn() const;
+  // Where each shown panel was drawn in the last render (pixels, origin
+  // bottom-left), for tests.
+  std::vector<scene::PanelLayout> layout() const;
 
  private:
   void rebuild();
