@@ -138,3 +138,44 @@ TEST_F(WindowTest, ThePlotsMarkerFollowsTheta) {
     }
   }
 }
+
+// A left drag in the native window orbits the camera; the r key, and the
+// window's Ctrl+R shortcut (View > Reset view) while the native window has
+// the focus, go back to the preset.
+TEST_F(WindowTest, OrbitByDragAndResetByKeysInTheNativeWindow) {
+  widgets::RingView* view = window->ring_view();
+  const auto& shape = window->last_good()->ring.shape;
+  auto projected = [&] {
+    std::vector<QPointF> p;
+    for (const RodSample& r : shape) p.push_back(view->project(r.position));
+    return p;
+  };
+  // The largest on-screen move of a ring station between two camera states.
+  auto moved = [](const std::vector<QPointF>& a, const std::vector<QPointF>& b) {
+    double m = 0;
+    for (size_t i = 0; i < a.size(); ++i) m = std::max(m, QLineF(a[i], b[i]).length());
+    return m;
+  };
+  const std::vector<QPointF> before = projected();
+  QWindow* gl = view->glWindow();
+  const QPoint centre(view->width() / 2, view->height() / 2);
+  QTest::mousePress(gl, Qt::LeftButton, {}, centre);
+  for (int dx = 10; dx <= 120; dx += 10) QTest::mouseMove(gl, centre + QPoint(dx, dx / 3), 5);
+  QTest::mouseRelease(gl, Qt::LeftButton, {}, centre + QPoint(120, 40));
+  QTest::qWait(50);
+  EXPECT_GT(moved(before, projected()), 40) << "the drag did not orbit the camera";
+
+  gl->requestActivate();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(gl));
+  QTest::keyClick(gl, Qt::Key_R, Qt::ControlModifier);
+  QTest::qWait(50);
+  EXPECT_LT(moved(before, projected()), 1.0) << "Ctrl+R did not reset the view";
+
+  QTest::mousePress(gl, Qt::LeftButton, {}, centre);
+  for (int dx = 10; dx <= 120; dx += 10) QTest::mouseMove(gl, centre - QPoint(dx, dx / 2), 5);
+  QTest::mouseRelease(gl, Qt::LeftButton, {}, centre - QPoint(120, 60));
+  ASSERT_GT(moved(before, projected()), 40);
+  QTest::keyClick(gl, Qt::Key_R);
+  QTest::qWait(50);
+  EXPECT_LT(moved(before, projected()), 1.0) << "r did not reset the view";
+}

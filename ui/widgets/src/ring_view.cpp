@@ -15,6 +15,7 @@ RingView::RingView(QWidget* parent) : VtkGlWidget(parent) {
   setToolTip(tr("Left drag: orbit · middle drag or Shift+left: pan · wheel or right drag: zoom · "
                 "click the ring: show s and the local loads · r: reset view"));
   connect(this, &VtkGlWidget::clicked, this, &RingView::on_clicked);
+  connect(this, &VtkGlWidget::resetRequested, this, &RingView::reset_view);
 }
 
 RingView::~RingView() = default;

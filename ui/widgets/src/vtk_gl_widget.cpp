@@ -32,6 +32,7 @@ VtkGlWidget::VtkGlWidget(QWidget* parent) : QWidget(parent), window_(new VtkGlWi
   setMinimumSize(160, 120);
   connect(window_, &VtkGlWindow::clicked, this, &VtkGlWidget::clicked);
   connect(window_, &VtkGlWindow::rendered, this, &VtkGlWidget::rendered);
+  connect(window_, &VtkGlWindow::resetRequested, this, &VtkGlWidget::resetRequested);
   // A native window gets no QWidget tooltip events: show this widget's tooltip ourselves.
   connect(window_, &VtkGlWindow::hovered, this, [this](QPoint global) {
     if (!toolTip().isEmpty()) QToolTip::showText(global, toolTip(), this);

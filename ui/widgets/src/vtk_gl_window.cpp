@@ -184,9 +184,11 @@ void VtkGlWindow::wheelEvent(QWheelEvent* e) {
 void VtkGlWindow::keyPressEvent(QKeyEvent* e) {
   if (!interactive_ || e->text().isEmpty()) return QOpenGLWindow::keyPressEvent(e);
   const char c = e->text().toLatin1().at(0);
-  // Only the harmless keys of the trackball style: r reset, w wireframe, s
-  // surface ('q'/'e' would exit, '3' would switch to stereo).
-  if (c != 'r' && c != 'w' && c != 's') return QOpenGLWindow::keyPressEvent(e);
+  // r goes back to the camera preset (VTK's own r would only refit the
+  // current orientation); of the trackball style's keys only the harmless
+  // w wireframe and s surface ('q'/'e' would exit, '3' switch to stereo).
+  if (c == 'r') return emit resetRequested();
+  if (c != 'w' && c != 's') return QOpenGLWindow::keyPressEvent(e);
   interactor_->SetKeyCode(c);
   interactor_->SetKeySym(e->text().toStdString().c_str());
   interactor_->InvokeEvent(vtkCommand::KeyPressEvent);

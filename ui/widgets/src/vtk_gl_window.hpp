@@ -33,6 +33,7 @@ class VtkGlWindow : public QOpenGLWindow {
   void rendered();
   void hovered(QPoint global);  // the pointer rested without a button: show the tooltip
   void hoverEnded();
+  void resetRequested();  // the r key
 
  protected:
   void initializeGL() override;

@@ -49,6 +49,8 @@ class VtkGlWidget : public QWidget {
   // origin bottom-left).
   void clicked(int x, int y);
   void rendered();
+  // The r key in an interactive view: back to the camera preset.
+  void resetRequested();
 
  private:
   VtkGlWindow* window_;  // owned by container_
