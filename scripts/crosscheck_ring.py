@@ -7,7 +7,10 @@ i_x, i_y, i_z), global internal force n and moment m, solved as a BVP by
 SciPy's collocation solver solve_bvp. Needs Debian's python3-scipy:
 
     /usr/bin/python3 scripts/crosscheck_ring.py --theta-deg 45 --aspect 2
-    /usr/bin/python3 scripts/crosscheck_ring.py --theta-deg 60 --knee bio
+    /usr/bin/python3 scripts/crosscheck_ring.py --theta-deg 90 --knee bio --tol 1e-6
+
+(For the b/h = 10 ring beyond about 20 deg, --tol 1e-10 runs out of mesh
+nodes; 1e-6 agrees with kneering to about 1e-7. Results: docs/SOLVER.md.)
 
 Prints X_e, Y_e, Z_e (mm), n(L) (N), m(L) (N m) and M_t R/(E I33), in the
 columns of `kneering-cli ring`, for comparison.
