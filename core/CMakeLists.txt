@@ -14,6 +14,7 @@ set(KNEE_SOURCES
 set(ROD_SOURCES
   src/shooting_options.cpp
   src/section.cpp
+  src/section_stress.cpp
   src/rod_geometry.cpp
   src/rod_formulations.cpp
   src/rod_problem.cpp

@@ -75,7 +75,7 @@ Command register_render(CLI::App& app) {
                   "knee drawn: pin | 1 | 2 | 3 (default: pin for --knee pin, 3 for --knee bio)");
   sub->add_option("--size", args->size, "image size WIDTHxHEIGHT, px [64, 8192]")->capture_default_str();
   sub->add_option("--camera", args->camera, "view: iso | front | side | top")->capture_default_str();
-  sub->add_option("--color-by", args->color_by, "ring colour field: none | twist | bending | stress")
+  sub->add_option("--color-by", args->color_by, "ring colour field: none | twist | bending | stress | shear | von-mises")
       ->capture_default_str();
   sub->add_option("--thickness-scale", args->thickness_scale, "draw the thickness h this many times larger [1, 100]")
       ->capture_default_str();

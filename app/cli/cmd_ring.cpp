@@ -9,6 +9,7 @@
 
 #include "cli_common.hpp"
 #include "kneering/errors.hpp"
+#include "kneering/section_stress.hpp"
 #include "kneering/units.hpp"
 
 namespace kneering::cli {
@@ -26,14 +27,17 @@ Table ring_table(const std::vector<double>& deg, const std::vector<RingSolution>
                  const RingCliOptions& o) {
   Table t;
   t.columns = {"theta_deg", "Xe_mm", "Ye_mm", "Ze_mm", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm",
-               "Mt_norm", "iterations", "residual", "converged"};
+               "Mt_norm", "iterations", "residual", "converged", "sigma_max_MPa", "tau_max_MPa",
+               "von_mises_max_MPa"};
   int iterations = 0;
   double wall = 0;
   for (size_t i = 0; i < sols.size(); ++i) {
     const RingSolution& s = sols[i];
+    const PeakStress peak = peak_stresses(ring_stresses(d, s));  // docs/MODEL.md §8
     t.rows.push_back({deg[i], m_to_mm(s.Xe), m_to_mm(s.Ye), m_to_mm(s.Ze), s.force_L.x(),
                       s.force_L.y(), s.force_L.z(), s.moment_L.x(), s.moment_L.y(), s.moment_L.z(), s.Mt_norm,
-                      s.summary.iterations, s.summary.residual, s.summary.IsSolutionUsable()});
+                      s.summary.iterations, s.summary.residual, s.summary.IsSolutionUsable(),
+                      peak.normal.normal * 1e-6, peak.shear.shear * 1e-6, peak.von_mises_bound.von_mises_bound * 1e-6});
     iterations += s.summary.iterations;
     wall += s.summary.wall_time_s;
   }

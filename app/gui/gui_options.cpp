@@ -47,7 +47,7 @@ GuiOptions parse_gui_options(const QStringList& arguments) {
       {"radius-mm", "Ring radius R, mm.", "MM"},
       {"knee-model", "pin | 1 | 2 | 3 (the ring couples to 3, else to the pin).", "MODEL"},
       {"offsets", "paper | kinematic | none.", "NAME"},
-      {"color-by", "none | twist | bending | stress.", "FIELD"},
+      {"color-by", "none | twist | bending | stress | shear | von-mises.", "FIELD"},
       {"camera", "iso | front | side | top.", "NAME"},
       {"thickness-scale", "Drawn thickness exaggeration [1, 50].", "X"},
       {"benchmark-drag", "Drag theta over N frames (solve + render each), print frames/s and start-up time, exit.",

@@ -1,6 +1,8 @@
 // kneering-cli ring as a user runs it: columns, exit codes, --shape-out.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -46,16 +48,23 @@ TEST(CliRing, CsvHasTheDocumentedColumnsAndEveryRowConverged) {
   const auto rows = lines_of(r.out);
   ASSERT_EQ(rows.size(), 1u + 5u);
   EXPECT_EQ(rows[0],
-            "theta_deg,Xe_mm,Ye_mm,Ze_mm,Fx_N,Fy_N,Fz_N,Mx_Nm,My_Nm,Mz_Nm,Mt_norm,iterations,residual,converged");
+            "theta_deg,Xe_mm,Ye_mm,Ze_mm,Fx_N,Fy_N,Fz_N,Mx_Nm,My_Nm,Mz_Nm,Mt_norm,iterations,residual,converged,"
+            "sigma_max_MPa,tau_max_MPa,von_mises_max_MPa");
   for (size_t i = 1; i < rows.size(); ++i) {
     const auto c = cells(rows[i]);
-    ASSERT_EQ(c.size(), 14u);
+    ASSERT_EQ(c.size(), 17u);
     EXPECT_DOUBLE_EQ(std::stod(c[0]), 15.0 * double(i - 1));
     EXPECT_EQ(c[13], "true");
     EXPECT_LT(std::stod(c[12]), 1e-10) << "residual below the default tolerance";
     // Example 1: the calf foot stays on the X axis, and X is free (F_x = 0).
     EXPECT_NEAR(std::stod(c[2]), 0, 1e-9);
     EXPECT_NEAR(std::stod(c[3]), 0, 1e-9);
+    // Peak stresses: none at theta = 0; the von Mises bound is at least each part.
+    const double sigma = std::stod(c[14]), tau = std::stod(c[15]), vm = std::stod(c[16]);
+    if (i == 1) {
+      EXPECT_LT(vm, 1e-6);
+    }
+    EXPECT_GE(vm, std::max(sigma, std::sqrt(3.0) * tau) * (1 - 1e-9));
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include "kneering/errors.hpp"
 #include "kneering/knee_dynamics.hpp"
+#include "kneering/section_stress.hpp"
 #include "kneering/widgets/controls_panel.hpp"
 #include "window_fixture.hpp"
 
@@ -58,6 +59,12 @@ TEST_F(WindowTest, ReadoutsMatchTheCoreOnTheSameInputs) {
   EXPECT_NEAR(readout("tau_a_ring"), with.tau_a, 0.6e-4);
   // (6a): the ring's radial load is the whole difference in f_n.
   EXPECT_NEAR(readout("f_n_free") - readout("f_n_ring"), ref.calf.f_rr, 1.2e-3);
+  // Peak stresses (docs/MODEL.md §8) of the core's solution, at 0.1 MPa.
+  const PeakStress peak = peak_stresses(ring_stresses(d, ref));
+  for (const auto& [key, pa] : {std::pair{"sigma_max", peak.normal.normal}, std::pair{"tau_max", peak.shear.shear},
+                                std::pair{"von_mises", peak.von_mises_bound.von_mises_bound}})
+    EXPECT_NEAR(readout(key), 1e-6 * pa, 0.06 + 1e-12 * pa) << key;
+  EXPECT_GT(readout("von_mises"), 10.0) << "37.5 deg of twist stresses the ring";
   EXPECT_GT(readout("iterations"), 0);
   EXPECT_LT(readout("residual"), 1e-10);
 }

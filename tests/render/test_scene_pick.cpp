@@ -26,6 +26,8 @@ namespace {
 TEST(SceneNames, ParseAndRefuseWithTheAllowedList) {
   EXPECT_EQ(camera_from_string("side"), CameraPreset::Side);
   EXPECT_EQ(color_field_from_string("stress"), ColorField::Stress);
+  EXPECT_EQ(color_field_from_string("shear"), ColorField::Shear);
+  EXPECT_EQ(color_field_from_string("von-mises"), ColorField::VonMises);
   try {
     camera_from_string("fisheye");
     ADD_FAILURE() << "no throw";

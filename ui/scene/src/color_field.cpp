@@ -6,22 +6,25 @@
 #include <cmath>
 
 #include "kneering/errors.hpp"
+#include "kneering/section_stress.hpp"
 
 namespace kneering::scene::detail {
 
 FieldValues field_values(ColorField field, const RingDesign& d, const RingSolution& ring) {
   FieldValues f;
+  if (field == ColorField::None) throw InvalidInput("colour field 'none' has no values");
   const double k3 = 1.0 / d.R;  // initial curvature k = (0, 0, 1/R), MODEL.md §5
-  for (const RodSample& s : ring.shape) {
-    const Eigen::Vector3d& rho = s.curvature;
+  const bool stress = field == ColorField::Stress || field == ColorField::Shear || field == ColorField::VonMises;
+  const std::vector<StationStress> st = stress ? ring_stresses(d, ring) : std::vector<StationStress>{};
+  for (size_t i = 0; i < ring.shape.size(); ++i) {
+    const Eigen::Vector3d& rho = ring.shape[i].curvature;
     switch (field) {
       case ColorField::Twist: f.values.push_back(rho.x()); break;
       case ColorField::Bending: f.values.push_back(std::hypot(rho.y(), rho.z() - k3)); break;
-      case ColorField::Stress:
-        // Bending about i_y strains the faces at +-h/2, about i_z the edges at +-b/2.
-        f.values.push_back(1e-6 * d.material.E * (0.5 * d.h * std::abs(rho.y()) + 0.5 * d.b * std::abs(rho.z() - k3)));
-        break;
-      case ColorField::None: throw InvalidInput("colour field 'none' has no values");
+      case ColorField::Stress: f.values.push_back(1e-6 * st[i].normal); break;
+      case ColorField::Shear: f.values.push_back(1e-6 * st[i].shear); break;
+      case ColorField::VonMises: f.values.push_back(1e-6 * st[i].von_mises_bound); break;
+      case ColorField::None: break;
     }
   }
   double amax = 0, vmax = 0;
@@ -32,7 +35,9 @@ FieldValues field_values(ColorField field, const RingDesign& d, const RingSoluti
   switch (field) {
     case ColorField::Twist: f.title = "twist rate rho1 (1/m)"; break;
     case ColorField::Bending: f.title = "bending |rho - k| (1/m)"; break;
-    case ColorField::Stress: f.title = "bending stress (MPa)"; break;
+    case ColorField::Stress: f.title = "normal stress, bending + axial (MPa)"; break;
+    case ColorField::Shear: f.title = "torsional shear stress (MPa)"; break;
+    case ColorField::VonMises: f.title = "von Mises stress bound (MPa)"; break;
     case ColorField::None: break;
   }
   f.diverging = field == ColorField::Twist;

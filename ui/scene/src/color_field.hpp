@@ -22,7 +22,8 @@ struct FieldValues {
 // Per station of ring.shape, with k = (0, 0, 1/R) the initial curvature:
 //   Twist:   rho_1                                           (1/m)
 //   Bending: sqrt(rho_2^2 + (rho_3 - 1/R)^2), change of bending curvature (1/m)
-//   Stress:  E (h/2)|rho_2 - k_2| + E (b/2)|rho_3 - k_3|, the corner bending stress (MPa)
+//   Stress, Shear, VonMises: StationStress::normal, shear, von_mises_bound
+//            of section_stress.hpp (MPa)
 // Throws InvalidInput for ColorField::None.
 FieldValues field_values(ColorField field, const RingDesign& design, const RingSolution& ring);
 

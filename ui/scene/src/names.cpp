@@ -9,7 +9,9 @@ ColorField color_field_from_string(const std::string& s) {
   if (s == "twist") return ColorField::Twist;
   if (s == "bending") return ColorField::Bending;
   if (s == "stress") return ColorField::Stress;
-  throw InvalidInput("colour field '" + s + "' is unknown (allowed: none, twist, bending, stress)");
+  if (s == "shear") return ColorField::Shear;
+  if (s == "von-mises") return ColorField::VonMises;
+  throw InvalidInput("colour field '" + s + "' is unknown (allowed: none, twist, bending, stress, shear, von-mises)");
 }
 
 CameraPreset camera_from_string(const std::string& s) {

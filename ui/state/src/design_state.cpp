@@ -33,7 +33,7 @@ const std::vector<std::string>& material_names() {
 }
 
 const std::vector<std::string>& color_field_names() {
-  static const std::vector<std::string> names{"none", "twist", "bending", "stress"};
+  static const std::vector<std::string> names{"none", "twist", "bending", "stress", "shear", "von-mises"};
   return names;
 }
 

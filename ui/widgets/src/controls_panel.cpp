@@ -191,7 +191,8 @@ QWidget* ControlsPanel::view_group() {
   auto* g = new QGroupBox(tr("View"));
   auto* form = new QFormLayout(g);
   color_ = combo({{tr("none"), "none"}, {tr("twist ρ1 (1/m)"), "twist"}, {tr("bending ρ2, ρ3 (1/m)"), "bending"},
-                  {tr("bending stress (MPa)"), "stress"}},
+                  {tr("normal stress (MPa)"), "stress"}, {tr("torsional shear (MPa)"), "shear"},
+                  {tr("von Mises bound (MPa)"), "von-mises"}},
                  tr("Colour the ring by a field of the solution"));
   camera_ = combo({{tr("iso"), "iso"}, {tr("front"), "front"}, {tr("side"), "side"}, {tr("top"), "top"}},
                   tr("Camera preset"));

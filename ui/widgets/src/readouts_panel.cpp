@@ -57,6 +57,14 @@ ReadoutsPanel::ReadoutsPanel(QWidget* parent) : QWidget(parent) {
   add(knee, 4, "contact", tr("contact"), tr("Contact position of the chosen knee model from the IPTC, mm"));
   add(knee, 5, "h_slide", tr("h, s_slide"), tr("Model 3 clearance h (8) and slide s_slide (7), mm"));
 
+  QGridLayout* stress = group(layout, tr("Peak stress along the ring"));
+  add(stress, 0, "sigma_max", tr("σ normal"),
+      tr("Largest normal stress, bending + axial, at a corner of the section (docs/MODEL.md §8), MPa; s where it occurs"));
+  add(stress, 1, "tau_max", tr("τ torsion"),
+      tr("Largest Saint-Venant torsional shear, mid long side, MPa; s where it occurs"));
+  add(stress, 2, "von_mises", tr("von Mises ≤"),
+      tr("Bound on the von Mises stress, sqrt(σ² + 3τ²), MPa: compare with the yield strength; s where it occurs"));
+
   QGridLayout* solver = group(layout, tr("Solver"));
   add(solver, 0, "status", tr("status"), tr("Termination of the multiple-shooting Newton solve"));
   add(solver, 1, "iterations", tr("iterations"), tr("Newton iterations of this solve"));
@@ -85,8 +93,11 @@ QLabel* ReadoutsPanel::add(QGridLayout* grid, int row, const QString& key, const
   value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   const bool wide = col == 1 && !key.endsWith("_free");
   static const QStringList vectors{"nL", "mL", "pick_p", "pick_n", "pick_m", "pick_k"};
+  static const QStringList peaks{"sigma_max", "tau_max", "von_mises"};
   if (vectors.contains(key))  // room for three numbers, so that the dock does not clip them
     value->setMinimumWidth(value->fontMetrics().horizontalAdvance(QStringLiteral("(-888.88, -888.88, -888.88) N·mm")));
+  if (peaks.contains(key))
+    value->setMinimumWidth(value->fontMetrics().horizontalAdvance(QStringLiteral("8888.8 MPa at s = 888.8 mm")));
   grid->addWidget(value, row, col, 1, wide ? 2 : 1);
   values_[key] = value;
   return value;
@@ -115,6 +126,10 @@ void ReadoutsPanel::show_result(const SolveResult& r) {
   set("tau_a_ring", fixed(r.with_ring.tau_a, 4) + " N·m");
   set("contact", fixed(m_to_mm(r.knee.contact), 3) + " mm");
   set("h_slide", fixed(m_to_mm(r.knee.h), 3) + ", " + fixed(m_to_mm(r.knee.s_slide), 3) + " mm");
+  auto peak = [](double pa, double at_s) { return fixed(pa * 1e-6, 1) + " MPa at s = " + fixed(m_to_mm(at_s), 1) + " mm"; };
+  set("sigma_max", peak(r.stress.normal.normal, r.stress.normal.s));
+  set("tau_max", peak(r.stress.shear.shear, r.stress.shear.s));
+  set("von_mises", peak(r.stress.von_mises_bound.von_mises_bound, r.stress.von_mises_bound.s));
   set("status", s.summary.IsSolutionUsable() ? tr("converged") : tr("not converged"));
   values_["status"]->setToolTip(QString::fromStdString(s.summary.BriefReport()));
   mark_failed(false);

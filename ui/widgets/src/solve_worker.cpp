@@ -68,9 +68,10 @@ SolveResult SolveWorker::solve_now(const state::DesignState& s, const RingSoluti
       if (fallback.summary.IsSolutionUsable()) r.ring = std::move(fallback);
     }
     r.usable = r.ring.summary.IsSolutionUsable();
-    if (r.usable)
+    if (r.usable) {
       r.with_ring = inverse_dynamics(s.ring_joint(), theta, geom, body, r.ring.calf);
-    else
+      r.stress = peak_stresses(ring_stresses(s.ring_design(), r.ring));
+    } else
       r.error = "ring solve failed at theta = " + format_number(s.theta_deg) + " deg: " + r.ring.summary.BriefReport();
   } catch (const InvalidInput& e) {
     r.usable = false;

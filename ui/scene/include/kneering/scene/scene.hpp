@@ -13,9 +13,11 @@ class vtkRenderer;
 
 namespace kneering::scene {
 
-enum class ColorField { None, Twist, Bending, Stress };  // rho_1 | rho_2, rho_3 | E (h/2)|rho_2-k_2|, ...
+// rho_1 | rho_2, rho_3 | normal stress | torsional shear | von Mises bound (section_stress.hpp)
+enum class ColorField { None, Twist, Bending, Stress, Shear, VonMises };
 enum class CameraPreset { Iso, Front, Side, Top };
-// "none" | "twist" | "bending" | "stress"; "iso" | "front" | "side" | "top".
+// "none" | "twist" | "bending" | "stress" | "shear" | "von-mises";
+// "iso" | "front" | "side" | "top".
 // Throw InvalidInput listing the allowed names.
 ColorField color_field_from_string(const std::string& s);
 CameraPreset camera_from_string(const std::string& s);

@@ -20,7 +20,7 @@ inline constexpr double kRMinMm = 10.0, kRMaxMm = 500.0;        // ring radius R
 // The standard materials' names plus "custom".
 const std::vector<std::string>& material_names();
 // Scene colour fields and camera presets as the scene spells them.
-const std::vector<std::string>& color_field_names();   // none, twist, bending, stress
+const std::vector<std::string>& color_field_names();   // none, twist, bending, stress, shear, von-mises
 const std::vector<std::string>& camera_names();        // iso, front, side, top
 
 struct CustomMaterial {

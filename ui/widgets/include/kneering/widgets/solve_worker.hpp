@@ -13,6 +13,7 @@
 #include "kneering/knee_dynamics.hpp"
 #include "kneering/knee_kinematics.hpp"
 #include "kneering/ring.hpp"
+#include "kneering/section_stress.hpp"
 #include "kneering/state/design_state.hpp"
 
 namespace kneering::widgets {
@@ -25,6 +26,7 @@ struct SolveResult {
   RingSolution ring;              // when usable
   KneeKinematics knee;            // of state.knee_model at theta
   KneeForces without_ring, with_ring;  // (6a-c)
+  PeakStress stress;              // peaks along the ring (section_stress.hpp), when usable
   double wall_time_s = 0;         // whole request (solve + dynamics)
 };
 using SolveResultPtr = std::shared_ptr<const SolveResult>;
