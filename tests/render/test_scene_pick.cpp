@@ -132,5 +132,42 @@ TEST(SceneUpdate, InPlaceUpdateDrawsWhatAFreshSceneDraws) {
   }
 }
 
+// The GUI turns the text overlay off (its readouts show the numbers); a
+// colour field must still come with its colour bar, and only then.
+TEST(SceneOverlay, AColourFieldHasItsBarWithoutTheTextOverlay) {
+  const RingDesign d;
+  const double th = deg_to_rad(40);
+  const SceneInput in{d, RingModel(d).solve(th), KneeModel::Pin, th, ""};
+  auto count_bars = [](Scene& s) {
+    int bars = 0, texts = 0;
+    vtkPropCollection* props = s.renderer()->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* p = props->GetNextProp()) {
+      bars += p->IsA("vtkScalarBarActor");
+      texts += p->IsA("vtkTextActor") && !p->IsA("vtkScalarBarActor");
+    }
+    return std::pair{bars, texts};
+  };
+  for (ColorField field : {ColorField::Twist, ColorField::Stress, ColorField::Shear, ColorField::VonMises}) {
+    SceneOptions opt;
+    opt.color = field;
+    opt.show_overlay = false;
+    Scene scene;
+    scene.update(in, opt);
+    EXPECT_EQ(count_bars(scene).first, 1) << "field " << static_cast<int>(field);
+    opt.color = ColorField::None;
+    scene.update(in, opt);
+    EXPECT_EQ(count_bars(scene).first, 0) << "no field, no bar";
+  }
+  SceneOptions with_text;
+  Scene scene;
+  scene.update(in, with_text);
+  SceneOptions without_text;
+  without_text.show_overlay = false;
+  Scene bare;
+  bare.update(in, without_text);
+  EXPECT_EQ(count_bars(scene).second, count_bars(bare).second + 1) << "show_overlay adds the one text block";
+}
+
 }  // namespace
 }  // namespace kneering::scene

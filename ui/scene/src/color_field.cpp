@@ -33,11 +33,12 @@ FieldValues field_values(ColorField field, const RingDesign& d, const RingSoluti
     vmax = std::max(vmax, v);
   }
   switch (field) {
-    case ColorField::Twist: f.title = "twist rate rho1 (1/m)"; break;
-    case ColorField::Bending: f.title = "bending |rho - k| (1/m)"; break;
-    case ColorField::Stress: f.title = "normal stress, bending + axial (MPa)"; break;
-    case ColorField::Shear: f.title = "torsional shear stress (MPa)"; break;
-    case ColorField::VonMises: f.title = "von Mises stress bound (MPa)"; break;
+    // Two short lines: the bar sits at the view's right edge.
+    case ColorField::Twist: f.title = "twist rate\nrho1 (1/m)"; break;
+    case ColorField::Bending: f.title = "bending\n|rho - k| (1/m)"; break;
+    case ColorField::Stress: f.title = "normal\nstress (MPa)"; break;
+    case ColorField::Shear: f.title = "torsional\nshear (MPa)"; break;
+    case ColorField::VonMises: f.title = "von Mises\nbound (MPa)"; break;
     case ColorField::None: break;
   }
   f.diverging = field == ColorField::Twist;

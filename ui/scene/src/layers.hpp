@@ -32,7 +32,8 @@ Props build_knee(const SceneInput& in, double font_scale);
 Props build_axes(const SceneInput& in, double font_scale);
 // A 50 mm scale bar along thigh axis `axis` (0 = X, 1 = Y), below the ring.
 Props build_scale_bar(const SceneInput& in, double font_scale, int axis);
-// Text overlay (theta, material, section, knee, X_e, M_t, status) and colour bar.
+// Text overlay (theta, material, section, knee, X_e, M_t, status) if
+// opt.show_overlay, and the colour bar whenever there is a field.
 Props build_overlay(const SceneInput& in, const SceneOptions& opt, const FieldValues* field,
                     double font_scale);
 

@@ -75,35 +75,37 @@ Props build_scale_bar(const SceneInput& in, double font_scale, int axis) {
 Props build_overlay(const SceneInput& in, const SceneOptions& opt, const FieldValues* field,
                     double font_scale) {
   Props props;
-  const RingDesign& d = in.design;
-  const RingSolution& r = in.ring;
-  char text[1024];
-  std::snprintf(text, sizeof text,
-                "theta = %.1f deg\n"
-                "material %s  (E %.4g GPa, nu %.3g)\n"
-                "b/h = %.3g  (b %.3g mm, h %.3g mm%s), R %.4g mm\n"
-                "knee drawn: %s (mass centre at r = %.1f mm); ring on the %s knee, offsets %s\n"
-                "X_e = %+.4f mm   Y_e = %+.3f mm   Z_e = %+.3f mm\n"
-                "M_t = %+.5g N mm   (M_t R / E I33 = %+.4g)\n"
-                "solver: %s\n"
-                "axes: X flexion axis, Y femur (e1), Z gravity (e2); knee plane at X = R",
-                rad_to_deg(in.theta), d.material.name.c_str(), d.material.E * 1e-9, d.material.nu, d.b / d.h,
-                m_to_mm(d.b), m_to_mm(d.h),
-                opt.thickness_exaggeration != 1.0 ? (", drawn x" + std::to_string(std::lround(opt.thickness_exaggeration))).c_str() : "",
-                m_to_mm(d.R), knee_name(in.knee_model).c_str(),
-                m_to_mm(LegBody{}.r0) + (in.knee_model == KneeModel::RollingSliding ? m_to_mm(model3_h(in.theta, d.knee_geometry.a)) : 0.0),
-                d.knee == KneeJoint::Bio ? "bio (Model 3)" : "pin",
-                std::string(to_string(d.offsets)).c_str(), m_to_mm(r.Xe), m_to_mm(r.Ye), m_to_mm(r.Ze),
-                r.Mt * 1e3, r.Mt_norm,
-                in.status.empty() ? r.summary.BriefReport().c_str() : in.status.c_str());
-  auto t = vtkSmartPointer<vtkTextActor>::New();
-  t->SetInput(text);
-  style_text(t->GetTextProperty(), static_cast<int>(std::lround(17 * font_scale)));
-  t->GetTextProperty()->SetLineSpacing(1.15);
-  t->GetTextProperty()->SetVerticalJustificationToTop();
-  t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  t->SetPosition(0.012, 0.985);
-  props.push_back(t);
+  if (opt.show_overlay) {
+    const RingDesign& d = in.design;
+    const RingSolution& r = in.ring;
+    char text[1024];
+    std::snprintf(text, sizeof text,
+                  "theta = %.1f deg\n"
+                  "material %s  (E %.4g GPa, nu %.3g)\n"
+                  "b/h = %.3g  (b %.3g mm, h %.3g mm%s), R %.4g mm\n"
+                  "knee drawn: %s (mass centre at r = %.1f mm); ring on the %s knee, offsets %s\n"
+                  "X_e = %+.4f mm   Y_e = %+.3f mm   Z_e = %+.3f mm\n"
+                  "M_t = %+.5g N mm   (M_t R / E I33 = %+.4g)\n"
+                  "solver: %s\n"
+                  "axes: X flexion axis, Y femur (e1), Z gravity (e2); knee plane at X = R",
+                  rad_to_deg(in.theta), d.material.name.c_str(), d.material.E * 1e-9, d.material.nu, d.b / d.h,
+                  m_to_mm(d.b), m_to_mm(d.h),
+                  opt.thickness_exaggeration != 1.0 ? (", drawn x" + std::to_string(std::lround(opt.thickness_exaggeration))).c_str() : "",
+                  m_to_mm(d.R), knee_name(in.knee_model).c_str(),
+                  m_to_mm(LegBody{}.r0) + (in.knee_model == KneeModel::RollingSliding ? m_to_mm(model3_h(in.theta, d.knee_geometry.a)) : 0.0),
+                  d.knee == KneeJoint::Bio ? "bio (Model 3)" : "pin",
+                  std::string(to_string(d.offsets)).c_str(), m_to_mm(r.Xe), m_to_mm(r.Ye), m_to_mm(r.Ze),
+                  r.Mt * 1e3, r.Mt_norm,
+                  in.status.empty() ? r.summary.BriefReport().c_str() : in.status.c_str());
+    auto t = vtkSmartPointer<vtkTextActor>::New();
+    t->SetInput(text);
+    style_text(t->GetTextProperty(), static_cast<int>(std::lround(17 * font_scale)));
+    t->GetTextProperty()->SetLineSpacing(1.15);
+    t->GetTextProperty()->SetVerticalJustificationToTop();
+    t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    t->SetPosition(0.012, 0.985);
+    props.push_back(t);
+  }
 
   if (field) {
     auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
@@ -119,7 +121,7 @@ Props build_overlay(const SceneInput& in, const SceneOptions& opt, const FieldVa
     bar->GetLabelTextProperty()->SetItalic(false);
     bar->GetTitleTextProperty()->SetItalic(false);
     bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    bar->SetPosition(0.88, 0.12);
+    bar->SetPosition(0.87, 0.12);
     bar->SetWidth(0.11);
     bar->SetHeight(0.6);
     props.push_back(bar);

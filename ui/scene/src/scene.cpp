@@ -129,7 +129,7 @@ void Scene::update(const SceneInput& in, const SceneOptions& opt) {
     scale = detail::build_scale_bar(*im.scale_input, im.font_scale, im.scale_axis);
   }
   relink |= Impl::sync(im.scale_bar, scale);
-  relink |= Impl::sync(im.overlay, opt.show_overlay ? detail::build_overlay(in, opt, f, opt.font_scale) : detail::Props{});
+  relink |= Impl::sync(im.overlay, detail::build_overlay(in, opt, f, opt.font_scale));
   if (relink) im.relink();
 
   // The live counterparts of the layer's strip and thigh label (same index).

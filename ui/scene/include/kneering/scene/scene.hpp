@@ -28,6 +28,7 @@ struct SceneOptions {
   bool show_ghost = true;               // undeformed ring, faint
   bool show_knee = true;                // condyle, plateau, contact, frames
   bool show_overlay = true;             // text: theta, material, b/h, model, X_e, M_t, status
+                                        // (a colour field's bar shows either way)
   bool show_axes = true;                // thigh-frame axes and the 50 mm scale bar
   double font_scale = 1.0;              // text size; 1 = readable on a 1600 x 1000 image
 };
