@@ -29,6 +29,7 @@ scene scene_iso_bio_theta60_stress --theta-deg 60 --knee bio --camera iso --colo
 scene scene_side_bio_theta60       --theta-deg 60 --knee bio --camera side
 scene scene_side_model1_theta45    --theta-deg 45 --knee-model 1 --camera side
 scene scene_top_theta45            --theta-deg 45 --camera top --color-by twist
+scene scene_iso_bio_theta90_shear  --theta-deg 90 --knee bio --camera iso --color-by shear --thickness-scale 3
 
 # The paper's figures (PNG only here; `kneering-cli figures` also writes CSV).
 tmp="$(mktemp -d)"
@@ -48,6 +49,7 @@ if [ -x "$gui" ] && command -v xvfb-run >/dev/null; then
   }
   window gui_window_pin_theta45        --theta-deg 45
   window gui_window_model3_theta60_twist --theta-deg 60 --knee-model 3 --color-by twist --thickness-scale 3
+  window gui_window_model3_theta90_von_mises --theta-deg 90 --knee-model 3 --color-by von-mises --thickness-scale 3
 else
   echo "make-screenshots: no $gui or no xvfb-run: GUI screenshot skipped" >&2
 fi

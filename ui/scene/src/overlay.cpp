@@ -7,6 +7,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -112,7 +113,8 @@ Props build_overlay(const SceneInput& in, const SceneOptions& opt, const FieldVa
     bar->SetLookupTable(field_colors(*field));
     bar->SetTitle(field->title.c_str());
     bar->SetNumberOfLabels(5);
-    bar->SetLabelFormat("%-#6.3g");
+    // Whole numbers from 100 up ("1451", not "1.45e+03"), else three digits.
+    bar->SetLabelFormat(std::max(std::abs(field->lo), std::abs(field->hi)) >= 100 ? "%-6.0f" : "%-#6.3g");
     bar->UnconstrainedFontSizeOn();
     bar->SetBarRatio(0.22);
     style_text(bar->GetTitleTextProperty(), static_cast<int>(std::lround(16 * font_scale)));
