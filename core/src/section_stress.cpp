@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "kneering/errors.hpp"
-#include "kneering/section.hpp"
 #include "kneering/units.hpp"
 
 namespace kneering {
@@ -25,21 +24,21 @@ double torsion_shear_factor(double p_in, double q_in) {
   return 1.0 - 8.0 / (kPi * kPi) * sum;
 }
 
+StationStress station_stress(const RingDesign& d, const RodSample& r) {
+  const double E = d.material.E, G = d.material.G(), EA = E * d.b * d.h;
+  StationStress st;
+  st.s = r.s;
+  const double axial = std::abs(r.frame.col(0).dot(r.force)) / EA;  // e of (17)
+  st.normal = E * (axial + 0.5 * d.h * std::abs(r.curvature.y()) + 0.5 * d.b * std::abs(r.curvature.z() - 1.0 / d.R));
+  st.shear = torsion_shear_factor(d.b, d.h) * G * d.h * std::abs(r.curvature.x());
+  st.von_mises_bound = std::sqrt(st.normal * st.normal + 3 * st.shear * st.shear);
+  return st;
+}
+
 std::vector<StationStress> ring_stresses(const RingDesign& d, const RingSolution& ring) {
-  const SectionProperties sec = rectangle_section(d.b, d.h);
-  const double E = d.material.E, G = d.material.G(), EA = E * sec.A;
-  const double k = torsion_shear_factor(d.b, d.h), k3 = 1.0 / d.R;
   std::vector<StationStress> out;
   out.reserve(ring.shape.size());
-  for (const RodSample& r : ring.shape) {
-    StationStress st;
-    st.s = r.s;
-    const double axial = std::abs(r.frame.col(0).dot(r.force)) / EA;  // e of (17)
-    st.normal = E * (axial + 0.5 * d.h * std::abs(r.curvature.y()) + 0.5 * d.b * std::abs(r.curvature.z() - k3));
-    st.shear = k * G * d.h * std::abs(r.curvature.x());
-    st.von_mises_bound = std::sqrt(st.normal * st.normal + 3 * st.shear * st.shear);
-    out.push_back(st);
-  }
+  for (const RodSample& r : ring.shape) out.push_back(station_stress(d, r));
   return out;
 }
 

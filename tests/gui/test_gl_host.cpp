@@ -93,6 +93,12 @@ TEST_F(WindowTest, AClickOnTheRingReachesThePickThroughTheNativeWindow) {
   // The nearest station to a pixel on the strip: within a few mm of arc length.
   EXPECT_NEAR(pick->s, target.s, 4e-3);
   EXPECT_FALSE(window->readouts()->text("pick_s").startsWith(QStringLiteral("–")));
+  // The station's stresses: the first number is the normal stress of section_stress.hpp.
+  const StationStress st = station_stress(window->last_good()->state.ring_design(), pick->sample);
+  bool ok = false;
+  const double sigma = window->readouts()->text("pick_stress").section(',', 0, 0).toDouble(&ok);
+  ASSERT_TRUE(ok) << window->readouts()->text("pick_stress").toStdString();
+  EXPECT_NEAR(sigma, 1e-6 * st.normal, 0.06);
 }
 
 TEST_F(WindowTest, TheViewShowsItsTooltipWhenThePointerRests) {

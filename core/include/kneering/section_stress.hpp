@@ -25,6 +25,8 @@ struct StationStress {
   double von_mises_bound = 0;
 };
 
+// The stresses at one station of a solution of design.
+StationStress station_stress(const RingDesign& design, const RodSample& station);
 // One entry per station of ring.shape (the design's b, h, R and material).
 std::vector<StationStress> ring_stresses(const RingDesign& design, const RingSolution& ring);
 

@@ -62,7 +62,9 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
 
   connect(controls_, &ControlsPanel::state_changed, this, &MainWindow::on_state_changed);
   connect(controls_, &ControlsPanel::reset_view_requested, view_, &RingView::reset_view);
-  connect(view_, &RingView::ring_picked, readouts_, &ReadoutsPanel::show_pick);
+  connect(view_, &RingView::ring_picked, this, [this](const scene::RingPick& p) {
+    if (last_good_) readouts_->show_pick(p, station_stress(last_good_->state.ring_design(), p.sample));
+  });
 
   resize(1280, 800);
   if (options_.use_settings) restore_settings();

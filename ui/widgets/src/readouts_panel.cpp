@@ -77,6 +77,8 @@ ReadoutsPanel::ReadoutsPanel(QWidget* parent) : QWidget(parent) {
   add(pick, 2, "pick_n", tr("n(s)"), tr("Internal force, XYZ, N"));
   add(pick, 3, "pick_m", tr("m(s)"), tr("Internal moment, XYZ, N·mm"));
   add(pick, 4, "pick_k", tr("ρ1, ρ2, ρ3"), tr("Twist and bending curvatures in the deformed frame, 1/m"));
+  add(pick, 5, "pick_stress", tr("σ, τ, von Mises ≤"),
+      tr("Normal stress, torsional shear and the von Mises bound at this station (docs/MODEL.md §8), MPa"));
   layout->addStretch(1);
 }
 
@@ -92,7 +94,7 @@ QLabel* ReadoutsPanel::add(QGridLayout* grid, int row, const QString& key, const
   value->setTextInteractionFlags(Qt::TextSelectableByMouse);
   value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   const bool wide = col == 1 && !key.endsWith("_free");
-  static const QStringList vectors{"nL", "mL", "pick_p", "pick_n", "pick_m", "pick_k"};
+  static const QStringList vectors{"nL", "mL", "pick_p", "pick_n", "pick_m", "pick_k", "pick_stress"};
   static const QStringList peaks{"sigma_max", "tau_max", "von_mises"};
   if (vectors.contains(key))  // room for three numbers, so that the dock does not clip them
     value->setMinimumWidth(value->fontMetrics().horizontalAdvance(QStringLiteral("(-888.88, -888.88, -888.88) N·mm")));
@@ -154,7 +156,9 @@ void ReadoutsPanel::mark_failed(bool failed) {
   values_["status"]->setStyleSheet(failed ? QStringLiteral("color: #b00020") : QString());
 }
 
-void ReadoutsPanel::show_pick(const scene::RingPick& p) {
+void ReadoutsPanel::show_pick(const scene::RingPick& p, const StationStress& st) {
+  values_["pick_stress"]->setText(fixed(st.normal * 1e-6, 1) + ", " + fixed(st.shear * 1e-6, 1) + ", " +
+                                  fixed(st.von_mises_bound * 1e-6, 1) + " MPa");
   values_["pick_s"]->setText(fixed(m_to_mm(p.s), 2) + " mm");
   values_["pick_p"]->setText(vec(p.sample.position, 1e3, 2) + " mm");
   values_["pick_n"]->setText(vec(p.sample.force, 1.0, 3) + " N");

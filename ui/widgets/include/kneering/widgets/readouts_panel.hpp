@@ -20,7 +20,8 @@ class ReadoutsPanel : public QWidget {
   void show_result(const SolveResult& r);
   // Marks the numbers as stale (the last good state stays) with the failure.
   void show_failure(const QString& message);
-  void show_pick(const scene::RingPick& p);
+  // The picked station and its stresses (section_stress.hpp).
+  void show_pick(const scene::RingPick& p, const StationStress& stress);
   // The displayed text of a readout by key ("Xe", "Ye", "Ze", "Mt", "Mt_norm",
   // "f_n_free", "f_n_ring", ..., "iterations", "residual"), for tests.
   QString text(const QString& key) const;
