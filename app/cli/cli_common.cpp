@@ -106,7 +106,35 @@ std::vector<double> parse_range_deg(const std::string& text, const std::string& 
   return out;
 }
 
+void add_knee_geometry_options(CLI::App* app, KneeGeometryCliOptions& o) {
+  const std::string g = "Knee geometry";
+  app->add_option("--r1-mm", o.r1_mm, "Model 1 flexion circle radius r1, mm [1, 100]")->capture_default_str()->group(g);
+  app->add_option("--r2-mm", o.r2_mm, "Model 1 extension circle radius r2, mm [1, 100]")->capture_default_str()->group(g);
+  app->add_option("--r-maj-mm", o.r_maj_mm, "Models 2, 3 ellipse semi-axis r_maj (anterior-posterior), mm [1, 100]")
+      ->capture_default_str()->group(g);
+  app->add_option("--r-min-mm", o.r_min_mm, "Models 2, 3 ellipse semi-axis r_min (along the femur), mm [1, r_maj]")
+      ->capture_default_str()->group(g);
+  app->add_option("--x0-mm", o.x0_mm, "initial contact position from the IPTC, mm [0, 100]")
+      ->capture_default_str()->group(g);
+}
+
+KneeGeometry knee_geometry(const KneeGeometryCliOptions& o, KneeGeometry g) {
+  require_in_range("--r1-mm", o.r1_mm, 1, 100, "mm");
+  require_in_range("--r2-mm", o.r2_mm, 1, 100, "mm");
+  require_in_range("--r-maj-mm", o.r_maj_mm, 1, 100, "mm");
+  require_in_range("--r-min-mm", o.r_min_mm, 1, o.r_maj_mm, "mm");  // the major axis runs anterior-posterior
+  require_in_range("--x0-mm", o.x0_mm, 0, 100, "mm");
+  g.r1 = mm_to_m(o.r1_mm);
+  g.r2 = mm_to_m(o.r2_mm);
+  g.a = mm_to_m(o.r_maj_mm);
+  g.b_e = mm_to_m(o.r_min_mm);
+  g.x0 = mm_to_m(o.x0_mm);
+  g.validate();
+  return g;
+}
+
 void add_ring_options(CLI::App* app, RingCliOptions& o) {
+  add_knee_geometry_options(app, o.geometry);
   const std::string g = "Ring, knee and solver";
   app->add_option("--material", o.material, "steel | titanium | aluminum | delrin | custom")
       ->check(CLI::IsMember({"steel", "titanium", "aluminum", "delrin", "custom"}))
@@ -171,6 +199,7 @@ RingDesign ring_design(const RingCliOptions& o) {
   d.offsets = offsets_from_string(o.offsets);
   d.torsion = torsion_from_string(o.torsion);
   d.self_weight = o.self_weight;
+  d.knee_geometry = knee_geometry(o.geometry);
   d.validate();
   return d;
 }

@@ -50,6 +50,19 @@ std::vector<double> parse_range_deg(const std::string& text, const std::string& 
 
 // Ring, knee and solver options shared by ring, dynamics --ring, sensor, study,
 // render and figures.
+// The knee's geometry (Table 1), mm; defaults are KneeGeometry's.
+struct KneeGeometryCliOptions {
+  double r1_mm = 1e3 * KneeGeometry{}.r1;
+  double r2_mm = 1e3 * KneeGeometry{}.r2;
+  double r_maj_mm = 1e3 * KneeGeometry{}.a;
+  double r_min_mm = 1e3 * KneeGeometry{}.b_e;
+  double x0_mm = 1e3 * KneeGeometry{}.x0;
+};
+// Group "Knee geometry": --r1-mm, --r2-mm, --r-maj-mm, --r-min-mm, --x0-mm.
+void add_knee_geometry_options(CLI::App* app, KneeGeometryCliOptions& o);
+// base with the given sizes; throws InvalidInput naming the flag and its range.
+KneeGeometry knee_geometry(const KneeGeometryCliOptions& o, KneeGeometry base = {});
+
 struct RingCliOptions {
   std::string material = "steel";
   // --material custom; NaN = not given.
@@ -71,7 +84,9 @@ struct RingCliOptions {
   int max_iterations = ShootingOptions{}.max_iterations;
   std::string integrator = ShootingOptions{}.integrator == Integrator::RK4 ? "rk4" : "extrapolation8";
   std::string jacobian = ShootingOptions{}.jacobian == JacobianKind::Variational ? "variational" : "fd";
+  KneeGeometryCliOptions geometry;  // the bio knee's offsets (9) use r_maj
 };
+// Also adds the knee geometry options.
 void add_ring_options(CLI::App* app, RingCliOptions& o);
 // Builds and validates (throws InvalidInput naming the flag).
 RingDesign ring_design(const RingCliOptions& o);

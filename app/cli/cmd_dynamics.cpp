@@ -52,7 +52,7 @@ int run_dynamics(const DynamicsOptions& o) {
   const KneeJoint joint = knee_joint_from_string(o.ring_options.knee);
   const bool ring = o.ring == "on";
   if (!ring) refuse_ring_options_without_ring(o);
-  const KneeGeometry g;
+  const KneeGeometry g = knee_geometry(o.ring_options.geometry);
   LegBody body;
   body.omega = o.omega;
 

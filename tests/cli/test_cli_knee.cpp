@@ -109,7 +109,47 @@ TEST(CliKnee, SingleAngleAndOmega) {
   EXPECT_NEAR(doc["summary"]["mean_ratio"].get<double>(), row["ratio"].get<double>(), 1e-9);
 }
 
+// The geometry flags, tested at the circular limit of each model: a circle of
+// radius r rolling without slip rolls an arc r theta, its centre rises
+// r (1 - cos theta) (the Models 1 and 2 h), and the curvature radius is r.
+TEST(CliKnee, GeometryFlagsAtTheCircularLimit) {
+  const double r = 22, x0 = 10;
+  const json m2 = run_json("knee --model 2 --r-maj-mm 22 --r-min-mm 22 --x0-mm 10 --theta-deg 0:150:15");
+  ASSERT_EQ(m2["rows"].size(), 11u);
+  for (const json& row : m2["rows"]) {
+    const double t = row["theta_deg"].get<double>() * kPi / 180;
+    EXPECT_NEAR(row["s_roll_mm"].get<double>(), r * t, 1e-8) << t;
+    EXPECT_NEAR(row["rho_mm"].get<double>(), r, 1e-9) << t;
+    EXPECT_NEAR(row["h_mm"].get<double>(), r * (1 - std::cos(t)), 1e-8) << t;
+    EXPECT_NEAR(row["contact_mm"].get<double>(), x0 - r * t, 1e-8) << t;  // pure rolling: no slide
+  }
+  // Model 1 with r1 = r2: one circle, so no kink at theta_t.
+  const json m1 = run_json("knee --model 1 --r1-mm 25 --r2-mm 25 --theta-deg 0:120:10");
+  for (const json& row : m1["rows"]) {
+    const double t = row["theta_deg"].get<double>() * kPi / 180;
+    EXPECT_NEAR(row["s_roll_mm"].get<double>(), 25 * t, 1e-8) << t;
+    EXPECT_NEAR(row["h_mm"].get<double>(), 25 * (1 - std::cos(t)), 1e-8) << t;
+  }
+}
+
+// Model 3's fits (7), (8) scale with r_maj: the bio joint's r - r0 in
+// `dynamics` is the h that `knee` reports for the same --r-maj-mm.
+TEST(CliKnee, GeometryReachesTheDynamics) {
+  const json k = run_json("knee --model 3 --r-maj-mm 30 --theta-deg 0:90:30");
+  const json d = run_json("dynamics --knee bio --r-maj-mm 30 --theta-deg 0:90:30");
+  ASSERT_EQ(k["rows"].size(), d["rows"].size());
+  for (size_t i = 0; i < k["rows"].size(); ++i)
+    EXPECT_NEAR(1e3 * (d["rows"][i]["r_m"].get<double>() - 0.2453), k["rows"][i]["h_mm"].get<double>(), 1e-8) << i;
+  EXPECT_NEAR(k["rows"][3]["h_mm"].get<double>() / 30, run_json("knee --model 3 --theta-deg 90")["rows"][0]["h_mm"].get<double>() / 25.3, 1e-12);
+}
+
 TEST(CliKnee, BadInput) {
+  expect_bad_input("knee --r1-mm 0.5", {"--r1-mm", "0.5", "[1, 100] mm"});
+  expect_bad_input("knee --r2-mm 500", {"--r2-mm", "500", "[1, 100] mm"});
+  expect_bad_input("knee --r-maj-mm 20 --r-min-mm 25", {"--r-min-mm", "25", "[1, 20] mm"});
+  expect_bad_input("knee --x0-mm -1", {"--x0-mm", "-1", "[0, 100] mm"});
+  expect_bad_input("knee --r-maj-mm nan", {"--r-maj-mm", "nan"});
+  expect_bad_input("ring --knee bio --r-maj-mm 200", {"--r-maj-mm", "200", "[1, 100] mm"});
   expect_bad_input("knee --theta-deg 0:200:5", {"--theta-deg", "200", "[0, 150]"});
   expect_bad_input("knee --theta-deg -5", {"--theta-deg", "-5", "[0, 150]"});
   expect_bad_input("knee --theta-deg nan", {"--theta-deg", "nan"});

@@ -87,6 +87,20 @@ TEST(CliRing, BioKneeMovesTheFootOffTheAxis) {
   EXPECT_GT(std::abs(row["Ye_mm"].get<double>()) + std::abs(row["Ze_mm"].get<double>()), 0.1);
 }
 
+// With another r_maj the bio knee's offsets (9) follow the h and s_slide that
+// `knee --model 3` reports for it: Y_e = h cos t - s sin t, Z_e = h sin t.
+TEST(CliRing, KneeGeometryReachesTheOffsets) {
+  const auto ring = run_cli("ring --theta-deg 60 --knee bio --r-maj-mm 30 --format json");
+  const auto knee = run_cli("knee --model 3 --theta-deg 60 --r-maj-mm 30 --format json");
+  ASSERT_EQ(ring.exit_code, 0) << ring.err;
+  ASSERT_EQ(knee.exit_code, 0) << knee.err;
+  const auto row = nlohmann::json::parse(ring.out)["rows"][0];
+  const auto k = nlohmann::json::parse(knee.out)["rows"][0];
+  const double t = std::acos(-1.0) / 3, h = k["h_mm"].get<double>(), s = k["s_slide_mm"].get<double>();
+  EXPECT_NEAR(row["Ye_mm"].get<double>(), h * std::cos(t) - s * std::sin(t), 1e-8);
+  EXPECT_NEAR(row["Ze_mm"].get<double>(), h * std::sin(t), 1e-8);
+}
+
 TEST(CliRing, ShapeOutHasOneRowPerStationAndTheta) {
   const fs::path file = scratch("shape.csv");
   const auto r = run_cli("ring --theta-deg 0:40:20 --format json --shape-out " + file.string());
