@@ -7,6 +7,7 @@
 #include "kneering/errors.hpp"
 #include "kneering/knee_dynamics.hpp"
 #include "kneering/knee_kinematics.hpp"
+#include "kneering/section_stress.hpp"
 #include "kneering/state/sweep_data.hpp"
 
 using namespace kneering;
@@ -51,6 +52,10 @@ TEST_P(SweepOfDesign, AgreesWithTheCoreAndWithEquations6) {
     EXPECT_NEAR(d.f_n_free[i] - d.f_n_ring[i], ref.calf.f_rr, tol) << d.theta_deg[i];
     EXPECT_NEAR(d.f_theta_free[i] - d.f_theta_ring[i], ref.calf.f_rtheta, tol) << d.theta_deg[i];
     EXPECT_NEAR(d.tau_a_free[i] - d.tau_a_ring[i], ref.calf.tau_r, 1e-9 + 1e-6 * std::abs(ref.calf.tau_r));
+    // The peak stresses are those of the cold solve (docs/MODEL.md §8).
+    const PeakStress peak = peak_stresses(ring_stresses(s.ring_design(), ref));
+    EXPECT_NEAR(d.von_mises_MPa[i], 1e-6 * peak.von_mises_bound.von_mises_bound, 1e-6 * d.von_mises_MPa[i] + 1e-9);
+    EXPECT_NEAR(d.tau_max_MPa[i], 1e-6 * peak.shear.shear, 1e-6 * d.tau_max_MPa[i] + 1e-9);
   }
   // theta = 0 is the undeformed ring: no twist, no slide.
   EXPECT_NEAR(d.Mt_Nmm[0], 0.0, 1e-9);
@@ -85,16 +90,17 @@ TEST(SweepData, CancelKeepsThePrefixAndSaysSo) {
   EXPECT_EQ(with_ring, 3);
 }
 
-TEST(SweepData, FigureHasTheSixPanelsWithUnits) {
+TEST(SweepData, FigureHasTheSevenPanelsWithUnits) {
   DesignState s;
   s.sweep.step_deg = 20.0;
   const FigureData f = sweep_figure(compute_sweep(s));
-  ASSERT_EQ(f.panels.size(), 6u);
-  const char* y[] = {"M_t (N mm)", "X_e (mm)", "contact (mm)", "f_n (N)", "f_theta (N)", "tau_a (N m)"};
-  for (int i = 0; i < 6; ++i) {
+  ASSERT_EQ(f.panels.size(), 7u);
+  const char* y[] = {"M_t (N mm)", "X_e (mm)", "contact (mm)", "f_n (N)", "f_theta (N)", "tau_a (N m)", "stress (MPa)"};
+  for (int i = 0; i < 7; ++i) {
     EXPECT_EQ(f.panels[std::size_t(i)].y_label, y[i]);
     EXPECT_EQ(f.panels[std::size_t(i)].x_label, "theta (deg)");
   }
   EXPECT_TRUE(f.panels[3].series[1].dashed);  // without the ring
   EXPECT_EQ(f.panels[2].series.size(), 3u);   // Models 1, 2, 3
+  EXPECT_EQ(f.panels[6].series.size(), 3u);   // normal, shear, von Mises bound
 }

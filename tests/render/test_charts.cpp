@@ -143,7 +143,7 @@ TEST(ChartMarker, AMovedMarkerDrawsWhatABuiltOneDraws) {
 
 // Three panels in a 640 px wide image at the GUI's font scale: too narrow for
 // a legend on the right, so it goes inside the plot, in a corner over no data
-// point, and above the plot when every corner has data.
+// point, and outside (above or on the right) when every corner has data.
 TEST(ChartLegend, NarrowPanelsKeepTheLegendOffTheData) {
   FigureData fig;
   fig.id = "legend_test";
@@ -196,7 +196,8 @@ TEST(ChartLegend, NarrowPanelsKeepTheLegendOffTheData) {
               << "panel " << k << ": the legend hides (" << s.x[i] << ", " << s.y[i] << ")";
         }
     } else {
-      EXPECT_GE(l.legend[1], l.plot[3] - 1) << "panel " << k << ": an outside legend goes above the plot";
+      EXPECT_TRUE(l.legend[1] >= l.plot[3] - 1 || l.legend[0] >= l.plot[2] - 1)
+          << "panel " << k << ": an outside legend goes above the plot or on its right";
     }
   }
   EXPECT_TRUE(layout[0].legend_inside) << "the rising panel has an empty corner";

@@ -197,7 +197,8 @@ bool PanelChart::CornerIsEmpty(int horizontal, int vertical, const vtkRectf& r) 
 
 // The legend stays off the data: on the right of the plot; where that would
 // leave a narrow panel (the GUI's plots dock) too little plot width, inside
-// the plot in a corner over no data point; failing that, centred above it.
+// the plot in a corner over no data point; failing that, centred above it or
+// on the right, whichever leaves the larger plot.
 void PanelChart::PlaceLegend(vtkContext2D* painter) {
   vtkChartLegend* legend = GetLegend();
   legend->SetInline(false);
@@ -213,13 +214,20 @@ void PanelChart::PlaceLegend(vtkContext2D* painter) {
                                   {vtkChartLegend::LEFT, vtkChartLegend::TOP},
                                   {vtkChartLegend::RIGHT, vtkChartLegend::BOTTOM},
                                   {vtkChartLegend::LEFT, vtkChartLegend::BOTTOM}};
+  // No empty corner: above or on the right, whichever leaves the larger plot
+  // (the previous paint's plot area is the one without an outside legend).
+  auto outside = [&] {
+    const double pw = this->Point2[0] - this->Point1[0], ph = this->Point2[1] - this->Point1[1];
+    const double right = std::max(0.0, pw - r.GetWidth()) * ph, above = pw * std::max(0.0, ph - r.GetHeight());
+    return above > right ? LegendMode::Above : LegendMode::Right;
+  };
   switch (legend_mode_) {
     case LegendMode::Beside:  // probe: lay the plot out as with an inside legend
       legend_mode_ = LegendMode::Probe;
       legend->SetInline(true);
       return;
     case LegendMode::Probe:
-      legend_mode_ = LegendMode::Above;
+      legend_mode_ = outside();
       for (const auto& c : kCorners)
         if (CornerIsEmpty(c[0], c[1], r)) {
           legend_mode_ = LegendMode::Corner;
@@ -227,11 +235,13 @@ void PanelChart::PlaceLegend(vtkContext2D* painter) {
           break;
         }
       break;
-    case LegendMode::Corner:  // the data moved under it (a resize): above for good
-      if (!CornerIsEmpty(corner_[0], corner_[1], r)) legend_mode_ = LegendMode::Above;
+    case LegendMode::Corner:  // the data moved under it (a resize): outside for good
+      if (!CornerIsEmpty(corner_[0], corner_[1], r)) legend_mode_ = outside();
       break;
-    case LegendMode::Above: break;
+    case LegendMode::Above:
+    case LegendMode::Right: break;
   }
+  if (legend_mode_ == LegendMode::Right) return;  // beside, as set above
   if (legend_mode_ == LegendMode::Corner) {
     legend->SetInline(true);
     legend->SetHorizontalAlignment(corner_[0]);

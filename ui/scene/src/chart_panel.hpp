@@ -45,9 +45,9 @@ class PanelChart : public vtkChartXY {
   void PlaceLegend(vtkContext2D* painter);
   bool CornerIsEmpty(int horizontal, int vertical, const vtkRectf& legend) const;
   // Narrow panels: a probe paint puts the legend inside (every inside corner
-  // gives the same plot area), the next picks an empty corner or goes above
-  // for good, so the layout settles.
-  enum class LegendMode { Beside, Probe, Corner, Above };
+  // gives the same plot area), the next picks an empty corner, or else above
+  // or beside (whichever leaves the larger plot) for good, so the layout settles.
+  enum class LegendMode { Beside, Probe, Corner, Above, Right };
   LegendMode legend_mode_ = LegendMode::Beside;
   int corner_[2] = {0, 0};  // vtkChartLegend alignments of the chosen corner
   bool equal_ = false;

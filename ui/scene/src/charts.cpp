@@ -41,7 +41,7 @@ std::vector<double> nice_ticks(double lo, double hi, int max_intervals) {
 void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyle& style) {
   scene->ClearItems();
   const int n = std::max<int>(1, static_cast<int>(fig.panels.size()));
-  const int cols = n <= 3 ? n : 2;  // 1, 2, 3 side by side; more in two columns
+  const int cols = style.columns > 0 ? std::min(style.columns, n) : (n <= 3 ? n : 2);  // 1-3 side by side; more in two columns
   const int rows = (n + cols - 1) / cols;
   const double fs = style.font_scale;
 

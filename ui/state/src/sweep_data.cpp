@@ -6,6 +6,7 @@
 
 #include "kneering/errors.hpp"
 #include "kneering/knee_dynamics.hpp"
+#include "kneering/section_stress.hpp"
 
 namespace kneering::state {
 
@@ -20,7 +21,8 @@ std::vector<double> sweep_grid_deg(double step_deg) {
 
 SweepData compute_sweep(const DesignState& s, const SweepProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
-  const RingModel model(s.ring_design(), s.shooting_options(), s.solver.formulation);
+  const RingDesign design = s.ring_design();
+  const RingModel model(design, s.shooting_options(), s.solver.formulation);
   const KneeGeometry geom;
   const LegBody body;
   SweepData d;
@@ -60,6 +62,10 @@ SweepData compute_sweep(const DesignState& s, const SweepProgress& progress) {
     d.f_n_ring.push_back(f.f_n);
     d.f_theta_ring.push_back(f.f_theta);
     d.tau_a_ring.push_back(f.tau_a);
+    const PeakStress peak = peak_stresses(ring_stresses(design, r));
+    d.sigma_max_MPa.push_back(peak.normal.normal * 1e-6);
+    d.tau_max_MPa.push_back(peak.shear.shear * 1e-6);
+    d.von_mises_MPa.push_back(peak.von_mises_bound.von_mises_bound * 1e-6);
     ++d.ring_count;
   }
   d.cancelled = cancelled;
@@ -102,6 +108,10 @@ FigureData sweep_figure(const SweepData& d) {
   f.panels.push_back(with_without("Normal force", "f_n (N)", d.f_n_ring, d.f_n_free));
   f.panels.push_back(with_without("Tangential force", "f_theta (N)", d.f_theta_ring, d.f_theta_free));
   f.panels.push_back(with_without("Actuator torque", "tau_a (N m)", d.tau_a_ring, d.tau_a_free));
+  f.panels.push_back({"Peak stress in the ring", x, "stress (MPa)",
+                      {series("normal", xr, d.sigma_max_MPa), series("torsional shear", xr, d.tau_max_MPa),
+                       series("von Mises bound", xr, d.von_mises_MPa)},
+                      false});
   // A series of fewer than 2 points cannot be drawn as a line (a sweep that
   // failed at once): leave it out rather than hand the charts an empty line.
   for (Panel& p : f.panels)
@@ -112,7 +122,8 @@ FigureData sweep_figure(const SweepData& d) {
 
 void write_sweep_csv(const SweepData& d, std::ostream& out) {
   out << "theta_deg,contact1_mm,contact2_mm,contact3_mm,f_n_free_N,f_theta_free_N,tau_a_free_Nm,"
-         "Mt_Nmm,Mt_norm,Xe_mm,Ye_mm,Ze_mm,f_n_ring_N,f_theta_ring_N,tau_a_ring_Nm\n";
+         "Mt_Nmm,Mt_norm,Xe_mm,Ye_mm,Ze_mm,f_n_ring_N,f_theta_ring_N,tau_a_ring_Nm,sigma_max_MPa,tau_max_MPa,"
+         "von_mises_max_MPa\n";
   char buf[64];
   auto cell = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.10g", v);
@@ -124,7 +135,7 @@ void write_sweep_csv(const SweepData& d, std::ostream& out) {
                           &d.tau_a_free})
       out << ',' << cell((*v)[i]);
     for (const auto* v : {&d.Mt_Nmm, &d.Mt_norm, &d.Xe_mm, &d.Ye_mm, &d.Ze_mm, &d.f_n_ring, &d.f_theta_ring,
-                          &d.tau_a_ring})
+                          &d.tau_a_ring, &d.sigma_max_MPa, &d.tau_max_MPa, &d.von_mises_MPa})
       out << ',' << (i < d.ring_count ? cell((*v)[i]) : std::string());
     out << '\n';
   }

@@ -108,14 +108,15 @@ void MainWindow::build_docks() {
   plot_tabs_ = new QTabBar;
   plot_tabs_->setObjectName("plot_tabs");
   plot_tabs_->setDrawBase(false);
-  // Panels of state::sweep_figure: 0 M_t, 1 X_e, 2 contact, 3 f_n, 4 f_theta, 5 tau_a.
+  // Panels of state::sweep_figure: 0 M_t, 1 X_e, 2 contact, 3 f_n, 4 f_theta, 5 tau_a, 6 peak stress.
   plot_tabs_->addTab(tr("Ring: M_t, X_e, contact"));
   plot_tabs_->addTab(tr("Knee loads: f_n, f_θ, τ_a"));
-  plot_tabs_->addTab(tr("All six"));
+  plot_tabs_->addTab(tr("Ring stress"));
+  plot_tabs_->addTab(tr("All"));
   plot_tabs_->setToolTip(tr("Which plots of the sweep to show"));
   connect(plot_tabs_, &QTabBar::currentChanged, this, [this](int tab) {
-    static const std::vector<int> groups[] = {{0, 1, 2}, {3, 4, 5}, {}};
-    plots_->set_visible_panels(groups[std::clamp(tab, 0, 2)]);
+    static const std::vector<int> groups[] = {{0, 1, 2}, {3, 4, 5}, {6}, {}};
+    plots_->set_visible_panels(groups[std::clamp(tab, 0, 3)]);
   });
   plots_->set_visible_panels({0, 1, 2});
   auto* plots_box = new QWidget;

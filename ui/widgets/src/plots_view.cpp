@@ -87,6 +87,9 @@ void PlotsView::rebuild() {
     for (int i : visible_)
       if (i >= 0 && i < static_cast<int>(fig_->panels.size())) shown.panels.push_back(fig_->panels[std::size_t(i)]);
   }
+  // The dock is wide and low: more than three panels go in two rows.
+  const int n = static_cast<int>(shown.panels.size());
+  style.columns = n <= 3 ? n : (n + 1) / 2;
   scene::build_figure(impl_->actor->GetScene(), shown, style);
   settle_left_ = kSettleRenders;
   layout_.clear();

@@ -20,6 +20,7 @@ struct SweepData {
   std::size_t ring_count = 0;
   std::vector<double> Mt_Nmm, Mt_norm, Xe_mm, Ye_mm, Ze_mm;
   std::vector<double> f_n_ring, f_theta_ring, tau_a_ring;
+  std::vector<double> sigma_max_MPa, tau_max_MPa, von_mises_MPa;  // peaks along the ring (section_stress.hpp)
   bool cancelled = false;
   std::string message;                            // empty, or why the ring sweep stopped
   double wall_time_s = 0;
@@ -35,8 +36,8 @@ std::vector<double> sweep_grid_deg(double step_deg);
 // then has cancelled = true and the prefix computed so far).
 SweepData compute_sweep(const DesignState& s, const SweepProgress& progress = {});
 
-// Six panels: M_t, X_e, contact position, f_n, f_theta, tau_a (with the ring
-// solid, without dashed), x axis theta in deg.
+// Seven panels: M_t, X_e, contact position, f_n, f_theta, tau_a (with the
+// ring solid, without dashed), and the ring's peak stresses; x axis theta in deg.
 FigureData sweep_figure(const SweepData& d);
 
 // One row per grid angle; ring columns empty beyond the converged prefix.
