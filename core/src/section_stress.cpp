@@ -24,21 +24,29 @@ double torsion_shear_factor(double p_in, double q_in) {
   return 1.0 - 8.0 / (kPi * kPi) * sum;
 }
 
-StationStress station_stress(const RingDesign& d, const RodSample& r) {
+namespace {
+// k: torsion_shear_factor(b, h), computed once per design.
+StationStress stress_at(const RingDesign& d, const RodSample& r, double k) {
   const double E = d.material.E, G = d.material.G(), EA = E * d.b * d.h;
   StationStress st;
   st.s = r.s;
   const double axial = std::abs(r.frame.col(0).dot(r.force)) / EA;  // e of (17)
   st.normal = E * (axial + 0.5 * d.h * std::abs(r.curvature.y()) + 0.5 * d.b * std::abs(r.curvature.z() - 1.0 / d.R));
-  st.shear = torsion_shear_factor(d.b, d.h) * G * d.h * std::abs(r.curvature.x());
+  st.shear = k * G * d.h * std::abs(r.curvature.x());
   st.von_mises_bound = std::sqrt(st.normal * st.normal + 3 * st.shear * st.shear);
   return st;
 }
+}  // namespace
+
+StationStress station_stress(const RingDesign& d, const RodSample& r) {
+  return stress_at(d, r, torsion_shear_factor(d.b, d.h));
+}
 
 std::vector<StationStress> ring_stresses(const RingDesign& d, const RingSolution& ring) {
+  const double k = torsion_shear_factor(d.b, d.h);
   std::vector<StationStress> out;
   out.reserve(ring.shape.size());
-  for (const RodSample& r : ring.shape) out.push_back(station_stress(d, r));
+  for (const RodSample& r : ring.shape) out.push_back(stress_at(d, r, k));
   return out;
 }
 

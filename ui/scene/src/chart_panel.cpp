@@ -178,10 +178,10 @@ bool FigureFrame::Paint(vtkContext2D* painter) {
 
 // True if no data point falls in the legend's box at that inside corner of
 // the plot (the layout of the previous paint), with a margin of a few pixels.
-bool PanelChart::CornerIsEmpty(int horizontal, int vertical, const vtkRectf& r) const {
+bool PanelChart::CornerIsEmpty(int horizontal, int vertical, const vtkRectf& r) {
   const double px0 = this->Point1[0], py0 = this->Point1[1], px1 = this->Point2[0], py1 = this->Point2[1];
-  vtkAxis* xa = const_cast<PanelChart*>(this)->GetAxis(vtkAxis::BOTTOM);
-  vtkAxis* ya = const_cast<PanelChart*>(this)->GetAxis(vtkAxis::LEFT);
+  vtkAxis* xa = GetAxis(vtkAxis::BOTTOM);
+  vtkAxis* ya = GetAxis(vtkAxis::LEFT);
   const double ax0 = xa->GetMinimum(), ax1 = xa->GetMaximum(), ay0 = ya->GetMinimum(), ay1 = ya->GetMaximum();
   const double pad = 8;  // the legend's own inset plus a few pixels of slack
   const double w = r.GetWidth() + 2 * pad, h = r.GetHeight() + 2 * pad;

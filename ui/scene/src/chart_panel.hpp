@@ -43,7 +43,7 @@ class PanelChart : public vtkChartXY {
 
  private:
   void PlaceLegend(vtkContext2D* painter);
-  bool CornerIsEmpty(int horizontal, int vertical, const vtkRectf& legend) const;
+  bool CornerIsEmpty(int horizontal, int vertical, const vtkRectf& legend);
   // Narrow panels: a probe paint puts the legend inside (every inside corner
   // gives the same plot area), the next picks an empty corner, or else above
   // or beside (whichever leaves the larger plot) for good, so the layout settles.
