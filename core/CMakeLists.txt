@@ -44,6 +44,7 @@ set(DESIGN_SOURCES   # design review: strengths, fatigue, verdicts, design space
   src/design/fatigue.cpp
   src/design/assessment.cpp
   src/design/design_space.cpp
+  src/design/safety_color.cpp
 )
 set(MOTION_SOURCES   # recorded motion: readers, filters, time series
   src/motion/motion_table.cpp

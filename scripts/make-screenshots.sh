@@ -63,6 +63,11 @@ if command -v pdftoppm >/dev/null; then
   pdftoppm -r 72 -png -singlefile "$tmp/pdf/fig10.pdf" "$out/fig10_from_pdf"
 fi
 
+# The design-space map of `explore` (docs/CLI.md): steel, the paper's ring marked.
+"$cli" explore --material steel --aspect 1:20:1 --h-mm 0.2:1.5:0.1 --theta-deg 0:120:2 \
+  --current-aspect 10 --current-h-mm 0.635 --out "$tmp_anim" >/dev/null
+cp "$tmp_anim/map_steel.png" "$out/explore_map_steel.png"
+
 # ---- GUI owner: the desktop window screenshot goes here (kneering --screenshot) ----
 # (needs an X server, e.g. xvfb-run -a -s "-screen 0 1280x1024x24" ...)
 # The whole window at 1280x800 (docs/GUI.md), skipped without the GUI or Xvfb.

@@ -63,10 +63,6 @@ std::vector<std::pair<std::string, FigureData>> explore_figures(const ExploreRes
   }
   bool several_R = false;
   for (const auto& k : keys) several_R |= k.second != keys.front().second;
-  // Bands of n_y shown as marker colours (one series each).
-  const std::vector<std::pair<double, std::string>> bands{
-      {0, "n_y < 1 (fail)"}, {1, "1 <= n_y < " + fmt(target) + " (marginal)"},
-      {target, fmt(target) + " <= n_y < " + fmt(2 * target)}, {2 * target, "n_y >= " + fmt(2 * target)}};
   for (const auto& [material, R] : keys) {
     FigureData fig;
     fig.id = "map_" + material;
@@ -74,11 +70,20 @@ std::vector<std::pair<std::string, FigureData>> explore_figures(const ExploreRes
     Panel p;
     p.x_label = "aspect ratio b/h";
     p.y_label = "thickness h (mm)";
-    std::vector<Series> band_series(bands.size());
-    for (size_t b = 0; b < bands.size(); ++b) {
-      band_series[b].name = bands[b].second;
-      band_series[b].markers = true;
+    // n_y as a colour field over the grid's cells (safety_rgb; grey: not solved).
+    ColorField field;
+    field.name = "n_y: red < 1 (fail), orange < " + fmt(target) + ", green >= " + fmt(target);
+    field.target = target;
+    for (const DesignOutcome& d : r.designs) {
+      if (d.material.name != material || d.R != R) continue;
+      field.x.push_back(d.aspect);
+      field.y.push_back(m_to_mm(d.h));
     }
+    for (auto* axis : {&field.x, &field.y}) {
+      std::sort(axis->begin(), axis->end());
+      axis->erase(std::unique(axis->begin(), axis->end()), axis->end());
+    }
+    field.values.assign(field.x.size() * field.y.size(), std::nan(""));
     Series failed{"not solved / invalid", {}, {}, false, true};
     std::map<double, std::vector<std::pair<double, double>>> ny, res;
     for (const DesignOutcome& d : r.designs) {
@@ -90,15 +95,13 @@ std::vector<std::pair<std::string, FigureData>> explore_figures(const ExploreRes
         continue;
       }
       const double n = d.assessment.yield_safety_factor;
-      size_t b = 0;
-      while (b + 1 < bands.size() && n >= bands[b + 1].first) ++b;
-      band_series[b].x.push_back(d.aspect);
-      band_series[b].y.push_back(h);
+      const size_t ix = static_cast<size_t>(std::lower_bound(field.x.begin(), field.x.end(), d.aspect) - field.x.begin());
+      const size_t iy = static_cast<size_t>(std::lower_bound(field.y.begin(), field.y.end(), h) - field.y.begin());
+      field.values[iy * field.x.size() + ix] = n;
       ny[d.aspect].push_back({h, n});
       res[d.aspect].push_back({h, rad_to_deg(d.angle_resolution_30)});
     }
-    for (Series& s : band_series)
-      if (!s.x.empty()) p.series.push_back(std::move(s));
+    p.fields.push_back(std::move(field));
     if (!failed.x.empty()) p.series.push_back(failed);
     for (auto& [a, pts] : ny) std::sort(pts.begin(), pts.end());
     for (auto& [a, pts] : res) std::sort(pts.begin(), pts.end());
@@ -129,8 +132,8 @@ std::vector<std::pair<std::string, FigureData>> explore_figures(const ExploreRes
       }
     if (current) p.series.push_back({"current design", {current->aspect}, {current->h_mm}, false, true});
     fig.panels.push_back(std::move(p));
-    fig.notes.push_back("markers: designs of the grid by n_y band (MODEL.md §8); solid lines: pass/fail contours; "
-                        "dashed: angle resolution at 30 deg (sensor resolution as given)");
+    fig.notes.push_back("colour: n_y of each design (a cell per design; log shading within the bands of MODEL.md §8); "
+                        "solid lines: pass/fail contours; dashed: angle resolution at 30 deg (sensor resolution as given)");
     std::string name = "map_" + material;
     if (several_R) name += "_R" + fmt(m_to_mm(R));
     out.push_back({name + ".png", std::move(fig)});

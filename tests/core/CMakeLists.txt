@@ -10,6 +10,8 @@ kneering_add_gtest(test_section SOURCES test_section.cpp LIBS kneering::core LAB
 kneering_add_gtest(test_rod_analytic SOURCES test_rod_analytic.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_rod_solver SOURCES test_rod_solver.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_ring SOURCES test_ring.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_rod_tangent SOURCES test_rod_tangent.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_ring_tangent SOURCES test_ring_tangent.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_section_stress SOURCES test_section_stress.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_text_file SOURCES test_text_file.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_fatigue SOURCES test_fatigue.cpp LIBS kneering::core LABELS core)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "kneering/common/errors.hpp"
@@ -113,7 +114,7 @@ TEST(Assessment, ThetaMaxSafeAgainstBisection) {
 // dX_e/dtheta: a convergence study of the central difference of converged
 // solves, X_e(theta + h) - X_e(theta - h) over 2h. Halving h divides the
 // change by 4 (second order) until the solver noise (tolerance 1e-10 of R over
-// h) shows; the Richardson limit agrees with assess's step 1e-3 rad to 1e-6.
+// h) shows; the Richardson limit agrees with assess's (tangent) slope to 1e-6.
 TEST(Assessment, SensitivityIsAConvergedCentralDifference) {
   ShootingOptions tight;
   tight.tolerance = 1e-13;
@@ -143,13 +144,42 @@ TEST(Assessment, SensitivityIsAConvergedCentralDifference) {
   }
 }
 
+// The default tangent sensitivity against the central difference of
+// converged solves (the other AssessOptions::Sensitivity), over the range for
+// both knees: the same rows, dX_e/dtheta to 1e-6 of the largest slope.
+TEST(Assessment, TangentSensitivityEqualsCentralDifferences) {
+  for (KneeJoint knee : {KneeJoint::Pin, KneeJoint::Bio}) {
+    RingDesign d = kTable4;
+    d.knee = knee;
+    AssessOptions o = coarse(0, 120, 10);
+    const DesignAssessment t = assess_design(d, o);
+    o.sensitivity = AssessOptions::Sensitivity::CentralDifference;
+    const DesignAssessment c = assess_design(d, o);
+    ASSERT_TRUE(t.solved && c.solved);
+    ASSERT_EQ(t.rows.size(), c.rows.size());
+    double largest = 0;
+    for (const AssessRow& r : c.rows) largest = std::max(largest, std::abs(r.dXe_dtheta));
+    for (size_t i = 0; i < t.rows.size(); ++i) {
+      EXPECT_NEAR(t.rows[i].dXe_dtheta, c.rows[i].dXe_dtheta, 1e-6 * largest) << rad_to_deg(t.rows[i].theta);
+      EXPECT_NEAR(t.rows[i].Xe, c.rows[i].Xe, 1e-9 * d.R);
+      EXPECT_NEAR(t.rows[i].von_mises_max, c.rows[i].von_mises_max, 1e-7 * c.peak_von_mises);
+    }
+    EXPECT_EQ(t.verdict, c.verdict);
+  }
+}
+
 TEST(Assessment, AngleResolutionAndDeadZone) {
   AssessOptions o = coarse(0, 120, 10);
   o.sensor_resolution = 1e-5;
   const DesignAssessment a = assess_design(kTable4, o);
   ASSERT_TRUE(a.solved);
-  for (const AssessRow& r : a.rows)
-    EXPECT_NEAR(r.angle_resolution * std::abs(r.dXe_dtheta), 1e-5, 1e-15);
+  for (const AssessRow& r : a.rows) {
+    if (r.dXe_dtheta == 0) {  // the tangent is exactly 0 at full extension (mirror symmetry)
+      EXPECT_EQ(r.angle_resolution, std::numeric_limits<double>::infinity());
+    } else {
+      EXPECT_NEAR(r.angle_resolution * std::abs(r.dXe_dtheta), 1e-5, 1e-15);
+    }
+  }
   // Dead zone: every row from the start up to dead_zone_end has delta theta > 1 deg, the next not.
   ASSERT_GT(a.rows.front().angle_resolution, deg_to_rad(1));  // dX_e/dtheta = 0 at full extension
   bool first_after = true;

@@ -240,6 +240,34 @@ TEST(Ring, ShapeHasStationsFramesAndLoads) {
   EXPECT_LT((s.shape.back().frame - target).cwiseAbs().maxCoeff(), 1e-10);
 }
 
+// The stations between shooting nodes (sampled by the integrator from the
+// nodes) against a solve with 71 nodes, whose nodes sit on those stations:
+// the same centreline, frames and loads to 1e-9 (normalized), both knees.
+TEST(Ring, StationsBetweenNodesEqualNodesOfAFinerSolve) {
+  for (KneeJoint knee : {KneeJoint::Pin, KneeJoint::Bio}) {
+    RingDesign d = design(10);
+    d.knee = knee;
+    ShootingOptions coarse, fine;
+    coarse.tolerance = fine.tolerance = 1e-12;
+    fine.nodes = 71;
+    const double theta = 100 * pi / 180;
+    const RingSolution a = RingModel(d, coarse).solve(theta), b = RingModel(d, fine).solve(theta);
+    ASSERT_TRUE(a.summary.IsSolutionUsable() && b.summary.IsSolutionUsable());
+    ASSERT_EQ(a.shape.size(), 71u);   // 7 segments x 10 steps
+    ASSERT_EQ(b.shape.size(), 281u);  // 70 segments x 4 steps
+    const double EI33 = d.material.E * d.h * d.b * d.b * d.b / 12, F = EI33 / (d.R * d.R), M = EI33 / d.R;
+    double worst = 0;
+    for (size_t j = 0; j < a.shape.size(); ++j) {
+      const RodSample &p = a.shape[j], &q = b.shape[4 * j];
+      ASSERT_NEAR(p.s, q.s, 1e-12);
+      worst = std::max({worst, (p.position - q.position).cwiseAbs().maxCoeff() / d.R,
+                        (p.frame - q.frame).cwiseAbs().maxCoeff(), (p.force - q.force).cwiseAbs().maxCoeff() / F,
+                        (p.moment - q.moment).cwiseAbs().maxCoeff() / M});
+    }
+    EXPECT_LT(worst, 1e-9) << "knee " << static_cast<int>(knee);
+  }
+}
+
 TEST(Ring, NonConvergenceIsReported) {
   ShootingOptions o;
   o.max_iterations = 1;

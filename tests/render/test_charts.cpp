@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "kneering/design/safety_color.hpp"
 #include "kneering/scene/charts.hpp"
 #include "osmesa_context.hpp"
 #include "png_image.hpp"
@@ -41,6 +42,21 @@ FigureData two_panels() {
   }
   return fig;
 }
+
+// A figure built on a context actor in an offscreen window (white background).
+struct ChartWindow {
+  cli::OffscreenWindow win;
+  vtkNew<vtkRenderer> ren;
+  vtkNew<vtkContextActor> actor;
+  ChartWindow(int w, int h, const FigureData& fig, const ChartStyle& style) : win(w, h) {
+    ren->SetBackground(1, 1, 1);
+    ren->AddActor(actor);
+    actor->GetScene()->SetRenderer(ren);
+    win.window()->AddRenderer(ren);
+    build_figure(actor->GetScene(), fig, style);
+  }
+  ~ChartWindow() { win.window()->RemoveRenderer(ren); }
+};
 
 // The figure drawn with its marker at build_at, then (if move_to is given)
 // moved there, as PNG bytes.
@@ -166,16 +182,11 @@ TEST(ChartLegend, NarrowPanelsKeepTheLegendOffTheData) {
   fig.panels.push_back(panel("everywhere", [](int i, size_t n) {
     return (i % 40 < 20 ? 1.0 : -1.0) * (n % 2 == 0 ? 1.0 : 0.5);
   }));
-  cli::OffscreenWindow win(640, 320);
-  vtkNew<vtkRenderer> ren;
-  ren->SetBackground(1, 1, 1);
-  vtkNew<vtkContextActor> actor;
-  ren->AddActor(actor);
-  actor->GetScene()->SetRenderer(ren);
-  win.window()->AddRenderer(ren);
   ChartStyle style;
   style.font_scale = 0.7;
-  build_figure(actor->GetScene(), fig, style);
+  ChartWindow cw(640, 320, fig, style);
+  cli::OffscreenWindow& win = cw.win;
+  vtkContextActor* actor = cw.actor;
   const int passes = render_settled(win.window(), actor->GetScene());
   EXPECT_LT(passes, 5) << "the layout did not settle";
   const std::vector<PanelLayout> layout = figure_layout(actor->GetScene());
@@ -202,7 +213,51 @@ TEST(ChartLegend, NarrowPanelsKeepTheLegendOffTheData) {
   }
   EXPECT_TRUE(layout[0].legend_inside) << "the rising panel has an empty corner";
   EXPECT_FALSE(layout[1].legend_inside) << "every corner of the second panel has data";
-  win.window()->RemoveRenderer(ren);
+}
+
+// A colour field (the design maps): every cell, at its centre, has the colour
+// safety_rgb gives its value; a NaN cell is grey; the field sets the axes.
+TEST(ChartField, CellsHaveTheirSafetyColours) {
+  FigureData fig;
+  fig.id = "field_test";
+  Panel p;
+  p.x_label = "b/h";
+  p.y_label = "h (mm)";
+  ColorField f;
+  f.name = "n_y";
+  f.target = 1.5;
+  f.x = {1, 2, 3, 4};
+  f.y = {0.2, 0.4, 0.6};
+  const double nan = std::nan("");
+  f.values = {0.3, 0.9, 1.2, 1.4, 2.0, 4.0, 11.0, nan, 0.5, 1.0, 1.5, 3.0};
+  p.fields.push_back(f);
+  fig.panels.push_back(p);
+  ChartWindow cw(800, 600, fig, ChartStyle{});
+  render_settled(cw.win.window(), cw.actor->GetScene());
+  const test::Image im = test::decode_png(cw.win.render_png());
+  ASSERT_GT(im.width, 0);
+  const std::vector<PanelLayout> layout = figure_layout(cw.actor->GetScene());
+  ASSERT_EQ(layout.size(), 1u);
+  const PanelLayout& l = layout[0];
+  EXPECT_LE(l.axes[0], 0.5 + 1e-9);  // the cells' edges are inside the axes
+  EXPECT_GE(l.axes[1], 4.5 - 1e-9);
+  EXPECT_LE(l.axes[2], 0.1 + 1e-9);
+  EXPECT_GE(l.axes[3], 0.7 - 1e-9);
+  for (size_t iy = 0; iy < f.y.size(); ++iy)
+    for (size_t ix = 0; ix < f.x.size(); ++ix) {
+      const double v = f.values[iy * f.x.size() + ix];
+      const int px = static_cast<int>(std::lround(l.plot[0] + (f.x[ix] - l.axes[0]) / (l.axes[1] - l.axes[0]) *
+                                                                  (l.plot[2] - l.plot[0])));
+      const int py = static_cast<int>(std::lround(l.plot[1] + (f.y[iy] - l.axes[2]) / (l.axes[3] - l.axes[2]) *
+                                                                  (l.plot[3] - l.plot[1])));
+      const std::array<int, 3> got = im.rgb(px, py);
+      const Rgb c = safety_rgb(v, f.target);
+      const std::array<int, 3> want = std::isnan(v) ? std::array<int, 3>{150, 150, 150}
+                                                    : std::array<int, 3>{static_cast<int>(std::lround(255 * c.r)),
+                                                                         static_cast<int>(std::lround(255 * c.g)),
+                                                                         static_cast<int>(std::lround(255 * c.b))};
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 3) << "cell " << ix << ", " << iy << " channel " << k;
+    }
 }
 
 TEST(ChartMarker, AFigureWithoutMarkerSaysSo) {

@@ -10,6 +10,7 @@ add_library(kneering_scene STATIC
   src/overlay.cpp
   src/scene.cpp
   src/chart_panel.cpp
+  src/field_plot.cpp
   src/charts.cpp
   src/label_placement.cpp
   src/knee_drawing.cpp

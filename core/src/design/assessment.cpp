@@ -193,35 +193,89 @@ RingSolution shifted(const RingSolution& base, const Eigen::VectorXd& delta) {
 bool usable_like(const RingSolution& s, const RingSolution& other) {
   return s.summary.IsSolutionUsable() && s.unknowns.size() == other.unknowns.size();
 }
+// A warm start from s (its unknowns and Jacobian; not its shape).
+void start_from(const RingSolution& s, RingSolution& guess) {
+  guess.summary = s.summary;
+  guess.unknowns = s.unknowns;
+  guess.jacobian = s.jacobian;
+}
+
+// The starting guess at theta_i (unknowns, Jacobian, tangent guess) from the
+// neighbour design and this design's previous angles; false: start cold.
+bool predict(const std::vector<double>& thetas, size_t i, const AssessWork& w, const AssessWork* nb, bool far,
+             RingSolution& guess, Eigen::VectorXd& t_guess) {
+  const bool tangents = i > 0 && w.main[i - 1].has_tangent;
+  if (nb && nb->main[i].summary.IsSolutionUsable()) {
+    const RingSolution& a = nb->main[i];
+    start_from(a, guess);
+    if (a.has_tangent) t_guess = a.tangent;
+    if (i > 0 && usable_like(w.main[i - 1], nb->main[i - 1])) {
+      // x_nb(theta_i) + D + dtheta D', D = x - x_nb at theta_{i-1} (D' from the tangents).
+      const RingSolution &p = w.main[i - 1], &q = nb->main[i - 1];
+      guess.unknowns += p.unknowns - q.unknowns;
+      if (tangents && q.has_tangent && q.tangent.size() == p.tangent.size()) {
+        const Eigen::VectorXd dd = p.tangent - q.tangent;
+        guess.unknowns += (thetas[i] - thetas[i - 1]) * dd;
+        if (t_guess.size() == dd.size()) t_guess += dd;
+      }
+      if (far) guess.jacobian = p.jacobian;
+    }
+    return true;
+  }
+  if (i == 0) return false;
+  const RingSolution& a = w.main[i - 1];
+  start_from(a, guess);
+  if (!tangents) return true;  // sweep-like: the previous solution
+  // Taylor in theta from the previous angle, with the second derivative from
+  // the last two tangents.
+  const double dt = thetas[i] - thetas[i - 1];
+  guess.unknowns += dt * a.tangent;
+  t_guess = a.tangent;
+  if (i >= 2 && w.main[i - 2].has_tangent && w.main[i - 2].tangent.size() == a.tangent.size()) {
+    const Eigen::VectorXd second = (a.tangent - w.main[i - 2].tangent) / (thetas[i - 1] - thetas[i - 2]);
+    guess.unknowns += 0.5 * dt * dt * second;
+    t_guess += dt * second;
+  }
+  return true;
+}
 }  // namespace
 
 DesignAssessment assess_model(const RingModel& model, const AssessOptions& options, const AssessWork* nb,
                               AssessWork* keep, const AssessProgress& progress) {
   const std::vector<double> thetas = options.grid();
   const size_t n = thetas.size();
-  if (nb && (nb->main.size() != n || nb->plus.size() != n || nb->minus.size() != n)) nb = nullptr;
+  const bool tangent = options.sensitivity == AssessOptions::Sensitivity::Tangent;
+  if (nb && nb->main.size() != n) nb = nullptr;
   DesignAssessment a;
   a.design = model.design();
   a.safety_target = options.safety_target;
   a.sensor_resolution = options.sensor_resolution;
   const int total = static_cast<int>(n);
   AssessWork w;
-  if (!nb) {
+  w.design = a.design;
+  // A neighbour of another b/h or nu solves another normalized problem: its
+  // Jacobian at theta fits worse than this design's own at the previous angle
+  // (an h or R neighbour differs only in the axial stiffness 12 R^2 / b^2).
+  const bool far = nb && (std::abs(nb->design.b / nb->design.h - a.design.b / a.design.h) >
+                              1e-9 * (a.design.b / a.design.h) ||
+                          nb->design.material.nu != a.design.material.nu || nb->design.torsion != a.design.torsion);
+  if (!nb && !tangent) {
     w.main = model.sweep(thetas, progress ? SweepProgress([&](int done, int) { return progress(done, 2 * total); })
                                           : SweepProgress{});
   } else {
-    // Continuation across designs: the neighbour's solution at the same theta,
-    // corrected by the difference of the two designs at the previous theta.
     for (size_t i = 0; i < n; ++i) {
-      Eigen::VectorXd delta = Eigen::VectorXd::Zero(nb->main[i].unknowns.size());
-      if (i > 0 && usable_like(w.main[i - 1], nb->main[i - 1])) delta = w.main[i - 1].unknowns - nb->main[i - 1].unknowns;
-      RingSolution s;
-      if (nb->main[i].summary.IsSolutionUsable()) {
-        const RingSolution guess = shifted(nb->main[i], delta);
-        s = model.solve(thetas[i], &guess);
+      RingSolution guess;
+      Eigen::VectorXd t_guess;
+      RingSolveRequest req;
+      req.tangent = tangent;
+      if (predict(thetas, i, w, nb, far, guess, t_guess)) req.warm = &guess;
+      if (t_guess.size() > 0) req.tangent_guess = &t_guess;
+      RingSolution s = model.solve(thetas[i], req);
+      if (!s.summary.IsSolutionUsable() && req.warm) {  // theta continuation, or a cold start
+        req.warm = i > 0 ? &w.main[i - 1] : nullptr;
+        req.tangent_guess = nullptr;
+        s = model.solve(thetas[i], req);
       }
-      if (!s.summary.IsSolutionUsable())  // theta continuation, or a cold start
-        s = model.solve(thetas[i], i > 0 ? &w.main[i - 1] : nullptr);
       w.main.push_back(std::move(s));
       if (!w.main.back().summary.IsSolutionUsable()) break;
       if (progress && !progress(static_cast<int>(i) + 1, 2 * total)) break;
@@ -238,8 +292,11 @@ DesignAssessment assess_model(const RingModel& model, const AssessOptions& optio
   }
   const Material& m = a.design.material;
   const double h = options.derivative_step, lim = deg_to_rad(kThetaMaxDeg);
-  w.plus.resize(n);
-  w.minus.resize(n);
+  if (!tangent) {
+    w.plus.resize(n);
+    w.minus.resize(n);
+  }
+  const bool nb_slots = nb && nb->plus.size() == n && nb->minus.size() == n;
   // A converged solve at theta_i + dt into slot; guess from the neighbour's
   // slot (design secant) or the tangent of the grid; Jacobian of theta_i.
   auto solve_near = [&](size_t i, double dt, const RingSolution* nb_slot, RingSolution& slot) {
@@ -250,7 +307,9 @@ DesignAssessment assess_model(const RingModel& model, const AssessOptions& optio
       guess.jacobian = base.jacobian;
     } else {
       Eigen::VectorXd delta = Eigen::VectorXd::Zero(base.unknowns.size());
-      if (n >= 2) {
+      if (base.has_tangent) {
+        delta = dt * base.tangent;
+      } else if (n >= 2) {
         const size_t lo = i == 0 ? 0 : i - 1, hi = std::min(i + 1, n - 1);
         delta = dt / (thetas[hi] - thetas[lo]) * (w.main[hi].unknowns - w.main[lo].unknowns);
       }
@@ -268,13 +327,19 @@ DesignAssessment assess_model(const RingModel& model, const AssessOptions& optio
     AssessRow r;
     r.theta = s.theta;
     r.Xe = s.Xe;
-    const bool central = thetas[i] + h <= lim;
-    const double dp = central ? h : -2 * h;  // one-sided second order at the end of the allowed range
-    if (!solve_near(i, dp, nb ? &nb->plus[i] : nullptr, w.plus[i]) ||
-        !solve_near(i, -h, nb ? &nb->minus[i] : nullptr, w.minus[i]))
-      return a;
-    r.dXe_dtheta = central ? (w.plus[i].Xe - w.minus[i].Xe) / (2 * h)
-                           : (3 * s.Xe - 4 * w.minus[i].Xe + w.plus[i].Xe) / (2 * h);
+    if (tangent && s.has_tangent) {
+      r.dXe_dtheta = s.dXe_dtheta;
+    } else {  // central difference of converged solves (also where a tangent failed)
+      const bool central = thetas[i] + h <= lim;
+      const double dp = central ? h : -2 * h;  // one-sided second order at the end of the allowed range
+      RingSolution plus, minus;
+      RingSolution& ps = tangent ? plus : w.plus[i];
+      RingSolution& ms = tangent ? minus : w.minus[i];
+      if (!solve_near(i, dp, nb_slots ? &nb->plus[i] : nullptr, ps) ||
+          !solve_near(i, -h, nb_slots ? &nb->minus[i] : nullptr, ms))
+        return a;
+      r.dXe_dtheta = central ? (ps.Xe - ms.Xe) / (2 * h) : (3 * s.Xe - 4 * ms.Xe + ps.Xe) / (2 * h);
+    }
     r.angle_resolution = r.dXe_dtheta != 0 ? options.sensor_resolution / std::abs(r.dXe_dtheta) : kInf;
     const PeakStress p = peak_stresses(ring_stresses(a.design, s));
     r.sigma_max = p.normal.normal;

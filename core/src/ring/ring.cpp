@@ -99,6 +99,14 @@ Eigen::Vector2d RingModel::end_offsets(double theta) const {
 }
 
 RingSolution RingModel::solve(double theta, const RingSolution* warm, int min_stations) const {
+  RingSolveRequest r;
+  r.warm = warm;
+  r.min_stations = min_stations;
+  return solve(theta, r);
+}
+
+RingSolution RingModel::solve(double theta, const RingSolveRequest& request) const {
+  const RingSolution* warm = request.warm;
   if (!(std::isfinite(theta) && std::abs(theta) <= deg_to_rad(kThetaMaxDeg) + 1e-12))
     throw InvalidInput("flexion angle theta = " + format_number(rad_to_deg(theta)) +
                        " deg is out of range [-150, 150] deg");
@@ -107,10 +115,18 @@ RingSolution RingModel::solve(double theta, const RingSolution* warm, int min_st
   const RodProblem problem = im.problem(theta, offsets);
   RodSolveRequest req;
   req.formulation = im.formulation;
-  req.min_stations = std::max(2, min_stations);
+  req.min_stations = std::max(2, request.min_stations);
   if (warm && warm->summary.IsSolutionUsable() && warm->unknowns.size() > 0) {
     req.warm = &warm->unknowns;
     req.warm_jacobian = warm->jacobian.get();
+  }
+  // theta enters only the calf foot's end conditions (its frame and the offsets (9)).
+  constexpr double kTangentStep = 1e-5;  // rad: central difference of the boundary rows only
+  RodProblem minus, plus;
+  if (request.tangent) {
+    minus = im.problem(theta - kTangentStep, end_offsets(theta - kTangentStep));
+    plus = im.problem(theta + kTangentStep, end_offsets(theta + kTangentStep));
+    req.tangent = RodTangentRequest{&minus, &plus, kTangentStep, request.tangent_guess};
   }
   const RodSolution rs = solve_rod(problem, im.options, req);
 
@@ -120,6 +136,12 @@ RingSolution RingModel::solve(double theta, const RingSolution* warm, int min_st
   out.unknowns = rs.unknowns;
   if (!rs.summary.IsSolutionUsable()) return out;
   out.jacobian = rs.jacobian;
+  if (request.tangent) {
+    out.has_tangent = rs.tangent.converged;
+    out.tangent_message = rs.tangent.message;
+    out.tangent = rs.tangent.unknowns;
+    out.dXe_dtheta = rs.tangent.tip_position.x();
+  }
   const double R = im.design.R;
   out.Xe = rs.tip_position.x() - 2 * R;
   out.Ye = rs.tip_position.y();

@@ -6,7 +6,7 @@
 //   Extrapolation8: Gragg's modified midpoint rule with n = 2, 4, 6, 8
 //     substeps, extrapolated to zero step by the polynomial in h^2 through
 //     the four results (Bulirsch-Stoer with a fixed sequence), order 8,
-//     21 evaluations per step.
+//     21 evaluations per step; its order-6 member (2, 4, 6) samples the shape.
 #include <array>
 
 namespace kneering::rod {
@@ -36,16 +36,16 @@ V modified_midpoint(const Rhs& f, double s, const V& x, const V& f0, double H, i
 }
 
 // Weights of the extrapolation to h = 0 of a polynomial in h^2 through
-// (H/n_j)^2, n = 2, 4, 6, 8 (Lagrange basis at zero).
-inline const std::array<double, 4>& extrapolation8_weights() {
-  static const std::array<double, 4> w = [] {
-    const double n[4] = {2, 4, 6, 8};
-    std::array<double, 4> out{};
-    for (int j = 0; j < 4; ++j) {
+// (H/n_j)^2, n = 2, 4, ..., 2K (Lagrange basis at zero).
+template <int K>
+const std::array<double, K>& extrapolation_weights() {
+  static const std::array<double, K> w = [] {
+    std::array<double, K> out{};
+    for (int j = 0; j < K; ++j) {
       double wj = 1;
-      for (int i = 0; i < 4; ++i) {
+      for (int i = 0; i < K; ++i) {
         if (i == j) continue;
-        const double hi = 1 / (n[i] * n[i]), hj = 1 / (n[j] * n[j]);
+        const double hi = 1.0 / (4.0 * (i + 1) * (i + 1)), hj = 1.0 / (4.0 * (j + 1) * (j + 1));
         wj *= hi / (hi - hj);
       }
       out[j] = wj;
@@ -55,15 +55,24 @@ inline const std::array<double, 4>& extrapolation8_weights() {
   return w;
 }
 
+// One extrapolated step with n = 2, 4, ..., 2K substeps: order 2K, K (K + 1) + 1
+// evaluations (K = 4: order 8, 21; K = 3: order 6, 13).
+template <int K, class V, class Rhs>
+V extrapolation_step(const Rhs& f, double s, const V& x, double H) {
+  const V f0 = f(s, x);
+  const auto& w = extrapolation_weights<K>();
+  V out = V(w[0] * modified_midpoint(f, s, x, f0, H, 2));
+  for (int j = 1; j < K; ++j) out += w[j] * modified_midpoint(f, s, x, f0, H, 2 * (j + 1));
+  return out;
+}
+
 template <class V, class Rhs>
 V extrapolation8_step(const Rhs& f, double s, const V& x, double H) {
-  const V f0 = f(s, x);
-  const auto& w = extrapolation8_weights();
-  V out = V(w[0] * modified_midpoint(f, s, x, f0, H, 2));
-  out += w[1] * modified_midpoint(f, s, x, f0, H, 4);
-  out += w[2] * modified_midpoint(f, s, x, f0, H, 6);
-  out += w[3] * modified_midpoint(f, s, x, f0, H, 8);
-  return out;
+  return extrapolation_step<4>(f, s, x, H);
+}
+template <class V, class Rhs>
+V extrapolation6_step(const Rhs& f, double s, const V& x, double H) {
+  return extrapolation_step<3>(f, s, x, H);
 }
 
 }  // namespace kneering::rod

@@ -22,6 +22,7 @@
 
 #include "kneering/common/errors.hpp"
 #include "kneering/rod/rod_problem.hpp"
+#include "dual.hpp"
 #include "rod_formulations.hpp"
 #include "rod_integrators.hpp"
 
@@ -177,6 +178,22 @@ class Shooter {
     }
     return x;
   }
+  // The shape between two nodes in `steps` >= steps_per_segment steps. With
+  // Extrapolation8 and steps at most 0.4 of the shooting's, by its order-6
+  // member (13 instead of 21 evaluations a step): as accurate as the shooting
+  // itself there, within 7e-11 of order-8 sampling over the design grid
+  // (docs/SOLVER.md "Stations").
+  template <class Visit>
+  void sample(double a, double b, int steps, Vec13 x, const RodCoefficients& c, Visit&& visit) const {
+    if (o_.integrator != Integrator::Extrapolation8 || 2 * steps < 5 * o_.steps_per_segment)
+      return void(integrate(a, b, steps, x, c, visit));
+    const double h = (b - a) / steps;
+    const auto f = [&c](double s, const Vec13& y) { return F::rhs(s, y, c); };
+    for (int k = 0; k < steps; ++k) {
+      x = extrapolation6_step(f, a + k * h, x, h);
+      visit(a + (k + 1) * h, x);
+    }
+  }
   template <class S>
   State<S> integrate(double a, double b, int steps, const State<S>& x, const RodCoefficients& c) const {
     return integrate(a, b, steps, x, c, [](double, const State<S>&) {});
@@ -266,6 +283,41 @@ class Shooter {
 
   double residual_only(const Eigen::VectorXd& x, double lambda) const { return evaluate(x, lambda, nullptr).norm; }
 
+  // The residual at x and DC v (exact: forward differentiation of the
+  // discrete flow along v), both in the layout of a residual.
+  struct DualResidual {
+    Residual value, slope;
+  };
+  DualResidual evaluate_dual(const Eigen::VectorXd& x, const Eigen::VectorXd& v, double lambda) const {
+    const RodCoefficients c = at_load(n_, lambda);
+    const auto seed = [](const Vec13& a, const Vec13& d) {
+      State<Dual> y;
+      for (int j = 0; j < kStateSize; ++j) y(j) = Dual(a(j), d(j));
+      return y;
+    };
+    const auto split = [](const State<Dual>& y, Vec13& value, Vec13& slope) {
+      for (int j = 0; j < kStateSize; ++j) {
+        value(j) = y(j).v;
+        slope(j) = y(j).d;
+      }
+    };
+    DualResidual out;
+    out.value.C.resize(m_ - 1);
+    out.slope.C.resize(m_ - 1);
+    Vec13 end, d_end;
+    for (int i = 0; i + 1 < m_; ++i) {
+      split(integrate<Dual>(s_[i], s_[i + 1], o_.steps_per_segment, seed(node(x, i), node(v, i)), c), end, d_end);
+      out.value.C[i] = end - node(x, i + 1);
+      out.slope.C[i] = d_end - node(v, i + 1);
+      out.value.norm = std::max(out.value.norm, out.value.C[i].cwiseAbs().maxCoeff());
+    }
+    split(boundary<Dual>(seed(node(x, 0), node(v, 0)), seed(node(x, m_ - 1), node(v, m_ - 1)), c, lambda), out.value.g,
+          out.slope.g);
+    out.value.norm = std::max(out.value.norm, out.value.g.cwiseAbs().maxCoeff());
+    if (!std::isfinite(out.value.norm)) out.value.norm = std::numeric_limits<double>::infinity();
+    return out;
+  }
+
   // Newton step by condensing; false if the condensed matrix is singular.
   bool newton_step(const Residual& res, const ShootingJacobian& jac, Eigen::VectorXd& dx) const {
     if (!jac.lu.isInvertible()) return false;
@@ -311,23 +363,42 @@ std::string singular_frame_message(const PaperSingularity& e, double len) {
          " m (bending rotation alpha -> 180 deg, eq. 15 divides by 1 + T11); use formulation quaternion";
 }
 
+// A direction v along which DC v is wanted at the solution (the tangent's
+// first product): chord iterations after the first evaluate the residual
+// with dual numbers, so the converging evaluation also gives DC v.
+template <class F>
+struct Probe {
+  const Eigen::VectorXd* direction = nullptr;
+  typename Shooter<F>::Residual slope;  // DC v at the returned x, when valid
+  bool valid = false;
+};
+
 // Newton iterations (A.4) at one load factor; x is updated in place. With
 // chord = true the given Jacobian is reused (simplified Newton) while the
-// residual falls at least 4x per iteration, then refreshed every iteration.
+// residual falls at least 2x per iteration, then refreshed every iteration.
 // On return jac holds the last Jacobian used.
 template <class F>
 StepResult newton(const Shooter<F>& sh, Eigen::VectorXd& x, double lambda, ShootingSummary& sum, std::string& why,
-                  std::shared_ptr<ShootingJacobian>& jac, bool chord) {
+                  std::shared_ptr<ShootingJacobian>& jac, bool chord, Probe<F>* probe = nullptr) {
   const ShootingOptions& o = sh.options();
   double start = -1, previous = std::numeric_limits<double>::infinity();
   for (int it = 0;; ++it) {
     const bool refresh = !jac || !chord;
     if (refresh) jac = std::make_shared<ShootingJacobian>();
     typename Shooter<F>::Residual res;
+    if (probe) probe->valid = false;
     try {
-      res = sh.evaluate(x, lambda, refresh ? jac.get() : nullptr);
+      if (probe && !refresh && it > 0 && probe->direction->size() == x.size()) {
+        auto both = sh.evaluate_dual(x, *probe->direction, lambda);
+        res = std::move(both.value);
+        probe->slope = std::move(both.slope);
+        probe->valid = true;
+      } else {
+        res = sh.evaluate(x, lambda, refresh ? jac.get() : nullptr);
+      }
       if (refresh) ++sum.jacobian_evaluations;
       if (!refresh && res.norm > 0.5 * previous && res.norm >= o.tolerance) {
+        if (probe) probe->valid = false;
         chord = false;  // slow contraction: exact Newton from here on
         jac = std::make_shared<ShootingJacobian>();
         res = sh.evaluate(x, lambda, jac.get());
@@ -380,7 +451,7 @@ StepResult newton(const Shooter<F>& sh, Eigen::VectorXd& x, double lambda, Shoot
 // Load stepping 0 -> 1 with halving; or a single step from a warm start.
 template <class F>
 Eigen::VectorXd solve_steps(const Shooter<F>& sh, int load_steps, const RodSolveRequest& req, ShootingSummary& sum,
-                            std::shared_ptr<ShootingJacobian>& jac) {
+                            std::shared_ptr<ShootingJacobian>& jac, Probe<F>* probe) {
   const ShootingOptions& o = sh.options();
   std::string why;
   if (req.warm && req.warm->size() == kStateSize * sh.nodes() && req.warm->allFinite()) {
@@ -389,13 +460,14 @@ Eigen::VectorXd solve_steps(const Shooter<F>& sh, int load_steps, const RodSolve
                        req.warm_jacobian->formulation == sh.formulation() &&
                        req.warm_jacobian->options_tag == sh.options_tag();
     if (chord) jac = std::make_shared<ShootingJacobian>(*req.warm_jacobian);
-    const StepResult r = newton(sh, x, 1.0, sum, why, jac, chord);
+    const StepResult r = newton(sh, x, 1.0, sum, why, jac, chord, probe);
     if (r == StepResult::Converged) {
       sum.termination = Termination::Converged;
       sum.message = "converged (warm start)";
       return x;
     }
     jac.reset();
+    if (probe) probe->valid = false;
   }
   // Continuation in the load factor: secant predictor from the last two
   // converged steps, the previous step's Jacobian as the chord Jacobian.
@@ -437,6 +509,101 @@ Eigen::VectorXd solve_steps(const Shooter<F>& sh, int load_steps, const RodSolve
   return x;
 }
 
+// The tangent t = dx/dp at a converged x (implicit function theorem): DC t =
+// -dC/dp, where only the boundary rows depend on p: dg/dp by central
+// differences of g at p -+ step (cheap: no integration). Solved by iterative
+// refinement with the chord Jacobian J: t <- t - J^{-1} (DC t + dC/dp), with DC t
+// exact (Shooter::directional, about 1.2 residual evaluations; finite
+// differences of the residual lose 1e-4 of t to rounding, amplified by the
+// stiff DC^{-1}); when J contracts too slowly, DC is rebuilt at x.
+bool same_rod(const RodProblem& a, const RodProblem& b) {
+  return a.length == b.length && a.curvature == b.curvature && a.stiffness.EA == b.stiffness.EA &&
+         a.stiffness.GJ == b.stiffness.GJ && a.stiffness.EI22 == b.stiffness.EI22 &&
+         a.stiffness.EI33 == b.stiffness.EI33 && a.distributed_force == b.distributed_force &&
+         a.distributed_moment == b.distributed_moment && a.reference_position == b.reference_position &&
+         a.reference_frame == b.reference_frame && a.reference_length == b.reference_length;
+}
+
+void check_tangent_request(const RodProblem& p, const RodTangentRequest& req) {
+  if (!(req.step > 0 && std::isfinite(req.step)))
+    throw InvalidInput("tangent: the parameter step " + format_number(req.step) + " must be positive");
+  if (!same_rod(p, *req.minus) || !same_rod(p, *req.plus))
+    throw InvalidInput("tangent: the problems at p -+ step must differ only in their end conditions");
+  req.minus->validate();
+  req.plus->validate();
+}
+
+// first: DC guess at x from the Newton solve's last evaluation (Probe), if any.
+template <class F>
+RodTangent tangent_of(const Shooter<F>& sh, const RodTangentRequest& req, const Eigen::VectorXd& x,
+                      std::shared_ptr<ShootingJacobian>& jac, const Probe<F>& first) {
+  using Sh = Shooter<F>;
+  const int m = sh.nodes(), N = kStateSize;
+  const Normalized nm = normalize(*req.minus), np = normalize(*req.plus);
+  const Sh shm(nm, sh.options()), shp(np, sh.options());
+  const RodCoefficients c = at_load(sh.normalized(), 1.0);
+  const Vec13 x0 = Sh::node(x, 0), xL = Sh::node(x, m - 1);
+  const Vec13 g_p = (shp.boundary(x0, xL, c, 1.0) - shm.boundary(x0, xL, c, 1.0)) / (2 * req.step);
+
+  RodTangent out;
+  typename Sh::Residual rho;  // the residual of the linear system DC t + dC/dp
+  rho.C.assign(m - 1, Vec13::Zero());
+  Eigen::VectorXd t = Eigen::VectorXd::Zero(N * m), dt;
+  if (req.guess && req.guess->size() == N * m && req.guess->allFinite()) t = *req.guess;
+  double previous = std::numeric_limits<double>::infinity();
+  constexpr double kTolerance = 1e-6;  // relative correction at which t is kept (its error ~ the rate x this)
+  constexpr int kMaxProducts = 8;
+  bool use_first = first.valid && req.guess && t.size() == req.guess->size();
+  for (;;) {
+    const double t_norm = t.cwiseAbs().maxCoeff();
+    if (use_first) {
+      rho = first.slope;  // rho = DC t + dC/dp
+      rho.g += g_p;
+      use_first = false;
+    } else if (t_norm > 0) {
+      rho = sh.evaluate_dual(x, t, 1.0).slope;  // rho = DC t + dC/dp
+      ++out.products;
+      rho.g += g_p;
+    } else {
+      rho.g = g_p;
+    }
+    if (!sh.newton_step(rho, *jac, dt)) {
+      out.message = "tangent: singular Jacobian";
+      return out;
+    }
+    t += dt;
+    const double step = dt.cwiseAbs().maxCoeff();
+    out.correction = step / std::max(t.cwiseAbs().maxCoeff(), 1e-300);
+    if (t_norm > 0 && out.correction < kTolerance) break;
+    if (out.products >= kMaxProducts) {
+      out.message = "tangent: refinement did not converge, last correction " + format_number(out.correction) +
+                    " of |t| after " + std::to_string(out.products) + " products";
+      return out;
+    }
+    // Linear convergence at the chord Jacobian's rate: when more than 4 more
+    // products would be needed, rebuild DC at x (it also serves the next warm start).
+    const double rate = step / previous;
+    if (t_norm > 0 && !out.fresh_jacobian && rate > 0 &&
+        (rate >= 1 || std::log(kTolerance / out.correction) / std::log(rate) > 4)) {
+      auto fresh = std::make_shared<ShootingJacobian>();
+      sh.evaluate(x, 1.0, fresh.get());
+      jac = fresh;
+      out.fresh_jacobian = true;
+    }
+    previous = step;
+  }
+  out.unknowns = t;
+  // d tip position / dp through the pose of the last node (no integration).
+  const Vec13 tL = Sh::node(t, m - 1);
+  const double eta = 1e-6 / std::max(1.0, tL.cwiseAbs().maxCoeff());
+  const Vec3<double> pp = F::pose(sh.normalized().L, Vec13(xL + eta * tL), c).p;
+  const Vec3<double> pm = F::pose(sh.normalized().L, Vec13(xL - eta * tL), c).p;
+  out.tip_position = (pp - pm) / (2 * eta) * sh.normalized().len;
+  out.converged = out.unknowns.allFinite() && out.tip_position.allFinite();
+  if (!out.converged) out.message = "tangent: not finite";
+  return out;
+}
+
 template <class F>
 RodSolution solve_with(const RodProblem& p, const ShootingOptions& o, const RodSolveRequest& req) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -446,11 +613,22 @@ RodSolution solve_with(const RodProblem& p, const ShootingOptions& o, const RodS
   ShootingSummary& sum = sol.summary;
   sum.message.clear();
   std::shared_ptr<ShootingJacobian> jac;
+  Probe<F> probe;
+  const bool probing = req.tangent.active() && req.tangent.guess;
+  if (req.tangent.active()) check_tangent_request(p, req.tangent);
+  if (probing) probe.direction = req.tangent.guess;
   try {
-    sol.unknowns = solve_steps(sh, p.load_steps, req, sum, jac);
+    sol.unknowns = solve_steps(sh, p.load_steps, req, sum, jac, probing ? &probe : nullptr);
   } catch (const PaperSingularity& e) {
     sum.termination = Termination::Singular;
     sum.message = singular_frame_message(e, n.len);
+  }
+  if (sum.IsSolutionUsable() && req.tangent.active()) {
+    try {
+      sol.tangent = tangent_of(sh, req.tangent, sol.unknowns, jac, probe);
+    } catch (const PaperSingularity& e) {
+      sol.tangent.message = singular_frame_message(e, n.len) + " (tangent)";
+    }
   }
   if (sum.IsSolutionUsable()) {
     jac->formulation = sh.formulation();
@@ -473,7 +651,7 @@ RodSolution solve_with(const RodProblem& p, const ShootingOptions& o, const RodS
     try {
       station(0.0, Shooter<F>::node(sol.unknowns, 0));
       for (int i = 0; i + 1 < sh.nodes(); ++i) {
-        sh.integrate(sh.node_s(i), sh.node_s(i + 1), per, Shooter<F>::node(sol.unknowns, i), c,
+        sh.sample(sh.node_s(i), sh.node_s(i + 1), per, Shooter<F>::node(sol.unknowns, i), c,
                      [&](double s, const Vec13& x) { station(s, x); });
         // The segment's end is the next node (they differ by < tolerance).
         sol.shape.pop_back();

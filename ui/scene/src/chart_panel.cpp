@@ -1,5 +1,7 @@
 #include "chart_panel.hpp"
 
+#include "field_plot.hpp"
+
 #include <vtkAxis.h>
 #include <vtkBrush.h>
 #include <vtkChartLegend.h>
@@ -281,6 +283,18 @@ void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) 
 
   double b[4] = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
                  std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  if (!panel.fields.empty()) {  // under the series
+    auto field = vtkSmartPointer<FieldPlot>::New();
+    field->SetField(panel.fields.front());
+    chart->AddPlot(field);
+    double fb[4];
+    field->GetBounds(fb);
+    b[0] = std::min(b[0], fb[0]), b[1] = std::max(b[1], fb[1]);
+    b[2] = std::min(b[2], fb[2]), b[3] = std::max(b[3], fb[3]);
+    // The field fills the plot: no corner is free for the legend.
+    for (double x : {fb[0], fb[1]})
+      for (double y : {fb[2], fb[3]}) chart->points.push_back({x, y});
+  }
   int k = 0;
   for (const Series& s : panel.series) {
     const unsigned char white[3] = {235, 235, 235};

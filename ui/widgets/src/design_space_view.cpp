@@ -12,8 +12,10 @@
 #include <QToolTip>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
+#include "kneering/design/safety_color.hpp"
 #include "kneering/widgets/review_runner.hpp"
 
 namespace kneering::widgets {
@@ -24,22 +26,13 @@ struct Mapped {
   state::DesignState state;
   state::DesignSpace map;
 };
-QColor mix(const QColor& a, const QColor& b, double t) {
-  t = std::clamp(t, 0.0, 1.0);
-  return QColor::fromRgbF(static_cast<float>(a.redF() + t * (b.redF() - a.redF())),
-                          static_cast<float>(a.greenF() + t * (b.greenF() - a.greenF())),
-                          static_cast<float>(a.blueF() + t * (b.blueF() - a.blueF())));
-}
-// The legend's log scale: n from kLegendLo to kLegendHiFactor * target.
+// The legend's log scale: n from kLegendLo to kLegendHiFactor * target (as safety_rgb).
 constexpr double kLegendLo = 0.2, kLegendHiFactor = 8.0;
 }  // namespace
 
 QColor safety_color(double n, double target) {
-  if (!(n > 0)) return QColor(165, 0, 38);
-  const double l = std::log(n);
-  if (n < 1) return mix(QColor(165, 0, 38), QColor(244, 109, 67), (l - std::log(kLegendLo)) / -std::log(kLegendLo));
-  if (n < target) return mix(QColor(253, 174, 97), QColor(254, 224, 139), l / std::log(target));
-  return mix(QColor(166, 217, 106), QColor(26, 120, 65), (l - std::log(target)) / std::log(kLegendHiFactor));
+  const Rgb c = safety_rgb(n, target);
+  return QColor::fromRgbF(static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b));
 }
 
 // ---- canvas ----
@@ -129,45 +122,104 @@ void DesignSpaceCanvas::paintEvent(QPaintEvent*) {
   for (std::size_t ia = 1; ia < na; ++ia) p.drawLine(cell_rect(0, ia).bottomLeft(), cell_rect(nh - 1, ia).topLeft());
   for (std::size_t ih = 1; ih < nh; ++ih) p.drawLine(cell_rect(ih, 0).bottomLeft(), cell_rect(ih, na - 1).bottomRight());
 
-  // Contours n_y = 1 and n_y = target: marching squares on log(n_y) at the cell centres.
+  // Contours: marching squares on the cell centres. value(ih, ia) < 0 below the level, NaN = no data.
+  // Returns the points drawn nearest the height label_y in the left and the
+  // right half of the plot (for labels on each branch); x < 0: none there.
+  auto contour = [&](const auto& value, double label_y = -1) {
+    std::array<QPointF, 2> near{QPointF(-1, -1), QPointF(-1, -1)};
+    for (std::size_t ih = 0; ih + 1 < nh; ++ih)
+      for (std::size_t ia = 0; ia + 1 < na; ++ia) {
+        // Corners counter-clockwise: (ih, ia), (ih, ia+1), (ih+1, ia+1), (ih+1, ia).
+        const std::size_t ch[4] = {ih, ih, ih + 1, ih + 1}, ca[4] = {ia, ia + 1, ia + 1, ia};
+        double v[4];
+        QPointF at[4];
+        bool ok = true;
+        for (int k = 0; k < 4; ++k) {
+          v[k] = value(ch[k], ca[k]);
+          ok = ok && std::isfinite(v[k]);
+          at[k] = to_pixel(grid_.aspects[ca[k]], grid_.h_mm[ch[k]]);
+        }
+        if (!ok) continue;
+        std::vector<QPointF> cross;
+        for (int k = 0; k < 4; ++k) {
+          const int j = (k + 1) % 4;
+          if ((v[k] < 0) != (v[j] < 0)) {
+            const double t = v[k] / (v[k] - v[j]);
+            cross.push_back(at[k] + t * (at[j] - at[k]));
+          }
+        }
+        if (cross.size() == 2) p.drawLine(cross[0], cross[1]);
+        if (cross.size() == 4) {  // saddle: pair the crossings by the centre's sign
+          const bool centre_low = (v[0] + v[1] + v[2] + v[3]) < 0;
+          const bool first_low = v[0] < 0;
+          if (centre_low == first_low) p.drawLine(cross[0], cross[1]), p.drawLine(cross[2], cross[3]);
+          else p.drawLine(cross[1], cross[2]), p.drawLine(cross[3], cross[0]);
+        }
+        for (const QPointF& q : cross) {
+          QPointF& best = near[q.x() < plot.center().x() ? 0 : 1];
+          if (best.x() < 0 || std::abs(q.y() - label_y) < std::abs(best.y() - label_y)) best = q;
+        }
+      }
+    return near;
+  };
   if (map_ && nh >= 2 && na >= 2) {
-    auto value = [&](std::size_t ih, std::size_t ia, double level) {
-      const state::DesignSpaceCell& c = map_->at(ih, ia);
-      if (!c.solved) return std::nan("");
-      return std::log(std::clamp(c.yield_safety_factor, 1e-3, 1e3)) - std::log(level);
-    };
+    // n_y = 1 (fail) and n_y = target (pass), on log(n_y).
     for (const auto& [level, color, width] : {std::tuple{1.0, QColor(120, 0, 20), 2.5},
                                               std::tuple{target, QColor(0, 80, 30), 2.5}}) {
       p.setPen(QPen(color, width, level == 1.0 ? Qt::SolidLine : Qt::DashLine, Qt::RoundCap));
-      for (std::size_t ih = 0; ih + 1 < nh; ++ih)
-        for (std::size_t ia = 0; ia + 1 < na; ++ia) {
-          // Corners counter-clockwise: (ih, ia), (ih, ia+1), (ih+1, ia+1), (ih+1, ia).
-          const std::size_t ch[4] = {ih, ih, ih + 1, ih + 1}, ca[4] = {ia, ia + 1, ia + 1, ia};
-          double v[4];
-          QPointF at[4];
-          bool ok = true;
-          for (int k = 0; k < 4; ++k) {
-            v[k] = value(ch[k], ca[k], level);
-            ok = ok && std::isfinite(v[k]);
-            at[k] = to_pixel(grid_.aspects[ca[k]], grid_.h_mm[ch[k]]);
-          }
-          if (!ok) continue;
-          std::vector<QPointF> cross;
-          for (int k = 0; k < 4; ++k) {
-            const int j = (k + 1) % 4;
-            if ((v[k] < 0) != (v[j] < 0)) {
-              const double t = v[k] / (v[k] - v[j]);
-              cross.push_back(at[k] + t * (at[j] - at[k]));
-            }
-          }
-          if (cross.size() == 2) p.drawLine(cross[0], cross[1]);
-          if (cross.size() == 4) {  // saddle: pair the crossings by the centre's sign
-            const bool centre_low = (v[0] + v[1] + v[2] + v[3]) < 0;
-            const bool first_low = v[0] < 0;
-            if (centre_low == first_low) p.drawLine(cross[0], cross[1]), p.drawLine(cross[2], cross[3]);
-            else p.drawLine(cross[1], cross[2]), p.drawLine(cross[3], cross[0]);
-          }
+      contour([&, level = level](std::size_t ih, std::size_t ia) {
+        const state::DesignSpaceCell& c = map_->at(ih, ia);
+        if (!c.solved) return std::nan("");
+        return std::log(std::clamp(c.yield_safety_factor, 1e-3, 1e3)) - std::log(level);
+      });
+    }
+    // Angle resolution at 30 deg: up to three 1-2-5 levels inside the map's range, on log(delta theta).
+    double lo = INFINITY, hi = 0;
+    for (const state::DesignSpaceCell& c : map_->cells)
+      if (c.solved && std::isfinite(c.angle_resolution_30_deg) && c.angle_resolution_30_deg > 0) {
+        lo = std::min(lo, c.angle_resolution_30_deg);
+        hi = std::max(hi, c.angle_resolution_30_deg);
+      }
+    std::vector<double> levels;
+    if (hi > lo)
+      for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= static_cast<int>(std::ceil(std::log10(hi))); ++e)
+        for (double m : {1.0, 2.0, 5.0}) {
+          const double l = m * std::pow(10.0, e);
+          if (l > lo && l < hi) levels.push_back(l);
         }
+    while (levels.size() > 3) {  // keep every other one until three remain
+      std::vector<double> thin;
+      for (std::size_t k = 0; k < levels.size(); k += 2) thin.push_back(levels[k]);
+      levels = thin;
+    }
+    QFont small = font();
+    small.setPointSizeF(font().pointSizeF() * 0.85);
+    const QFontMetrics sfm(small);
+    for (std::size_t k = 0; k < levels.size(); ++k) {
+      const double level = levels[k];
+      p.setPen(QPen(QColor(20, 60, 160), 1.3, Qt::DotLine, Qt::RoundCap));
+      // Labels staggered over the upper half, away from the contours of n_y near the bottom.
+      const double label_y = plot.top() + plot.height() * (0.15 + 0.15 * static_cast<double>(k));
+      const std::array<QPointF, 2> at = contour(
+          [&](std::size_t ih, std::size_t ia) {
+            const state::DesignSpaceCell& c = map_->at(ih, ia);
+            if (!c.solved || !(c.angle_resolution_30_deg > 0)) return std::nan("");
+            return std::log(c.angle_resolution_30_deg) - std::log(level);
+          },
+          label_y);
+      const QString t = QString::number(level, 'g', 2) + QStringLiteral("°");
+      p.setFont(small);
+      for (const QPointF& q : at) {
+        if (q.x() < 0) continue;
+        QRectF box(0, 0, sfm.horizontalAdvance(t) + 4, sfm.height());
+        box.moveCenter(q);
+        box.moveRight(std::min(box.right(), plot.right() - 2));
+        box.moveLeft(std::max(box.left(), plot.left() + 2));
+        p.fillRect(box, QColor(255, 255, 255, 200));
+        p.setPen(QColor(20, 60, 160));
+        p.drawText(box, Qt::AlignCenter, t);
+      }
+      p.setFont(font());
     }
   }
 
@@ -332,7 +384,8 @@ DesignSpaceView::DesignSpaceView(QWidget* parent) : QWidget(parent), runner_(new
     emit design_chosen(g.aspects[ia], g.h_mm[ih]);
   });
   setToolTip(tr("Every design of the current material and R over b/h × h, coloured by the yield safety factor "
-                "n_y over the review's θ range; solid line n_y = 1 (fail below), dashed n_y = target (pass above). "
+                "n_y over the review's θ range; solid line n_y = 1 (fail below), dashed n_y = target (pass above), "
+                "blue dotted lines the angle resolution at 30° (labelled in degrees). "
                 "The ring marks the current design; click a cell to load it."));
 }
 
@@ -344,7 +397,7 @@ void DesignSpaceView::set_state(const state::DesignState& s) {
   stale_ = !map_state_ || !state::same_design_space(*map_state_, s);
   canvas_->set_stale(stale_);
   title_->setText(tr("<b>Design space</b> of %1, R = %2 mm, θ %3–%4°: yield safety factor n_y (colour); solid line "
-                     "n_y = 1, dashed n_y = %5 (target). Click a cell to load it.")
+                     "n_y = 1, dashed n_y = %5 (target), blue dotted: angle resolution at 30°. Click a cell to load it.")
                       .arg(QString::fromStdString(s.material))
                       .arg(s.R_mm)
                       .arg(s.review.theta_min_deg)

@@ -24,9 +24,13 @@ struct AssessOptions {
   double sensor_resolution = 1e-5;   // delta of the displacement sensor, m, (0, 1e-2]
   LegBody body;                      // the wearer's leg, for the burden (6a-c)
   Formulation formulation = Formulation::Quaternion;
-  // dXe/dtheta by central differences of converged solves at theta +- this
-  // step, warm-started from theta (test_assessment's convergence study: the
-  // error is O(step^2) and the solver noise O(tol R / step); 1e-3 rad gives ~1e-7 relative).
+  // dXe/dtheta. Tangent: the implicit function theorem on the converged
+  // shooting system (RodTangent; ~1e-8 relative, no extra solves).
+  // CentralDifference: converged solves at theta +- derivative_step, warm-started
+  // from theta (error O(step^2) plus solver noise O(tol R / step); 1e-3 rad gives
+  // ~1e-7 relative): the independent check, and the fallback where a tangent fails.
+  enum class Sensitivity { Tangent, CentralDifference };
+  Sensitivity sensitivity = Sensitivity::Tangent;
   double derivative_step = 1e-3;     // rad, [1e-6, 1e-2]
 
   // Throws InvalidInput naming the option, its value and the allowed range.
@@ -39,7 +43,7 @@ struct AssessOptions {
 struct AssessRow {
   double theta = 0;              // rad
   double Xe = 0;                 // m
-  double dXe_dtheta = 0;         // m / rad (central difference of converged solves)
+  double dXe_dtheta = 0;         // m / rad (AssessOptions::sensitivity)
   double angle_resolution = 0;   // delta / |dXe/dtheta|, rad (+inf where dXe/dtheta = 0)
   double sigma_max = 0;          // peak normal stress along the ring, Pa (section_stress.hpp)
   double tau_max = 0;            // peak torsional shear, Pa

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -60,6 +61,20 @@ struct RingSolution {
   std::vector<RodSample> shape;        // s = 0 .. L, at least 65 stations
   Eigen::VectorXd unknowns;            // the shooting unknowns, for warm starts
   std::shared_ptr<const ShootingJacobian> jacobian;  // the solver's Jacobian, for warm starts
+  // With RingSolveRequest::tangent: dX_e/dtheta (m/rad) and d unknowns/dtheta at
+  // the solution, by the implicit function theorem (RodTangent).
+  bool has_tangent = false;            // false: not asked, or tangent_message says why
+  double dXe_dtheta = 0;
+  Eigen::VectorXd tangent;
+  std::string tangent_message;
+};
+
+// A solve with options beyond the angle.
+struct RingSolveRequest {
+  const RingSolution* warm = nullptr;  // start from its unknowns and Jacobian (else cold)
+  int min_stations = 65;               // >= 2; fewer is cheaper when only X_e and the end loads are needed
+  bool tangent = false;                // also dX_e/dtheta (RingSolution::has_tangent)
+  const Eigen::VectorXd* tangent_guess = nullptr;  // d unknowns/dtheta of a nearby solution
 };
 
 // Progress of a sweep: (done, total); return false to cancel.
@@ -85,6 +100,7 @@ class RingModel {
   // min_stations: the shape has at least this many stations (>= 2; fewer
   // is cheaper when only X_e and the end loads are needed).
   RingSolution solve(double theta, const RingSolution* warm = nullptr, int min_stations = 65) const;
+  RingSolution solve(double theta, const RingSolveRequest& request) const;
 
   // Continuation over thetas (in the given order), each warm-started from the
   // previous converged one. Stops at the first failure (its summary says why)

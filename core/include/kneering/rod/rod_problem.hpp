@@ -17,6 +17,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -85,6 +86,19 @@ struct RodStation {
   Eigen::Vector3d moment;               // m(s), global, N m
 };
 
+// The rate of the solution with respect to a parameter p that enters only the
+// end conditions (for the ring: the flexion angle), by the implicit function
+// theorem on the converged shooting system (docs/SOLVER.md "Tangent").
+struct RodTangent {
+  bool converged = false;               // false: message says why (the solution itself is still valid)
+  std::string message;
+  Eigen::VectorXd unknowns;             // d unknowns / dp (normalized units per unit of p)
+  Eigen::Vector3d tip_position = Eigen::Vector3d::Zero();  // d tip_position / dp, m per unit of p
+  int products = 0;                     // Jacobian-vector products (one residual evaluation each)
+  bool fresh_jacobian = false;          // the chord Jacobian contracted too slowly: DC rebuilt at the solution
+  double correction = 0;                // the last refinement step, relative to |t|
+};
+
 struct RodSolution {
   ShootingSummary summary;
   std::vector<RodStation> shape;        // s = 0 .. L
@@ -96,6 +110,18 @@ struct RodSolution {
   Eigen::Vector3d root_moment = Eigen::Vector3d::Zero();  // -m(0)
   Eigen::VectorXd unknowns;             // shooting unknowns (normalized), for warm starts
   std::shared_ptr<const ShootingJacobian> jacobian;  // for warm starts (null if not converged)
+  RodTangent tangent;                   // when RodSolveRequest::tangent asked for it
+};
+
+// Asks solve_rod for the tangent d(solution)/dp: the same rod with its end
+// conditions at p - step and p + step (the continuity equations must not depend
+// on p; solve_rod checks that the rods agree).
+struct RodTangentRequest {
+  const RodProblem* minus = nullptr;
+  const RodProblem* plus = nullptr;
+  double step = 0;                          // > 0
+  const Eigen::VectorXd* guess = nullptr;   // d unknowns / dp of a nearby solution (optional)
+  bool active() const { return minus && plus; }
 };
 
 struct RodSolveRequest {
@@ -103,6 +129,7 @@ struct RodSolveRequest {
   const Eigen::VectorXd* warm = nullptr;  // unknowns of a nearby solution (same nodes, formulation)
   const ShootingJacobian* warm_jacobian = nullptr;  // its Jacobian (optional; used only with warm)
   int min_stations = 65;                  // the shape has at least this many stations
+  RodTangentRequest tangent{};            // also the tangent (RodSolution::tangent)
 };
 
 // Solves the problem. Throws InvalidInput for an invalid problem or invalid

@@ -14,12 +14,23 @@ struct Series {
   bool markers = false;        // points instead of a line
 };
 
+// A colour field over a grid of cells (the design maps): the cells are
+// centred on x by y (each increasing) and coloured by safety_rgb(value,
+// target); NaN = no value (grey). Drawn under the series.
+struct ColorField {
+  std::string name;            // legend entry, e.g. "n_y (colour)"
+  std::vector<double> x, y;    // cell centres
+  std::vector<double> values;  // values[iy * x.size() + ix]
+  double target = 1.5;         // the pass band edge of safety_rgb
+};
+
 struct Panel {
   std::string title;           // may be empty for a single-panel figure
   std::string x_label;         // with unit, e.g. "theta (deg)"
   std::string y_label;         // with unit, e.g. "contact position (mm)"
   std::vector<Series> series;
   bool equal_axes = false;     // shapes (Fig. 7)
+  std::vector<ColorField> fields{};  // at most one is drawn (the design maps)
 };
 
 struct FigureData {
