@@ -50,6 +50,7 @@ struct AnimateArgs {
   std::optional<std::string> knee_model;
   std::optional<std::string> knee_models;
   std::string name = "frame_{frame:04}.png";
+  ImageCliOptions image;  // --background, --scale
   RingCliOptions ring;
 };
 
@@ -196,6 +197,7 @@ int run_animate(const AnimateArgs& a) {
   require_in_range("--fps", a.fps, 1, 120, "frames/s");
   const ViewKind view = view_from_string(a.view, "--view");
   const ImageSize size = parse_size(a.size, "--size");
+  const ImageStyle style = image_style(a.image, size);
   const scene::CameraPreset camera = with_flag("--camera", [&] { return scene::camera_from_string(a.camera); });
   scene::SceneOptions opt;
   opt.color = with_flag("--color-by", [&] { return scene::color_field_from_string(a.color_by); });
@@ -216,6 +218,8 @@ int run_animate(const AnimateArgs& a) {
   if (video && a.name != AnimateArgs{}.name) throw InvalidInput("--name applies to PNG frames, not to --out FILE.ogv");
   if (video && (size.width % 2 || size.height % 2))
     throw InvalidInput("--size " + a.size + ": a Theora video needs an even width and height");
+  if (video && style.background == Background::Transparent)
+    throw InvalidInput("--background transparent: a Theora video has no alpha (use PNG frames, or light or dark)");
   const Samples s = a.motion ? motion_samples(a) : sweep_samples(a.theta_deg);
   PendingOutput out(a.out, video);
 
@@ -245,7 +249,7 @@ int run_animate(const AnimateArgs& a) {
   }
 
   out.open();
-  FrameRenderer frames(view, size, opt, camera);
+  FrameRenderer frames(view, size, opt, camera, style);
   vtkSmartPointer<vtkWindowToImageFilter> grab;
   vtkSmartPointer<vtkOggTheoraWriter> writer;
   if (video) {
@@ -322,6 +326,7 @@ Command register_animate(CLI::App& app) {
   sub->add_option("--knee-models", args->knee_models,
                   "knee view: one or two of pin, 1, 2, 3 (default pin,3; with --view both the drawn knee)");
   sub->add_option("--name", args->name, "PNG file names, {frame} or {frame:0N} numbered from 0")->capture_default_str();
+  add_image_options(sub, args->image, false);
   add_ring_options(sub, *&args->ring);
   return {sub, [args] { return run_animate(*args); }};
 }

@@ -34,8 +34,6 @@ struct FrameRenderer::Impl {
 
 FrameRenderer::FrameRenderer(ViewKind view, ImageSize size, scene::SceneOptions ring_options,
                              scene::CameraPreset camera, const ImageStyle& style) {
-  if (shows_knee(view) && style.background == Background::Dark)
-    throw InvalidInput("--background dark: the knee view is drawn on a light background only (use light or transparent)");
   impl_ = std::make_unique<Impl>(view, size, style);
   Impl& im = *impl_;
   im.camera = camera;
@@ -71,8 +69,8 @@ void FrameRenderer::render(const FrameState& state) {
     im.ring->update(state.ring, im.ring_options);
     if (im.style.background == Background::Dark) scene::apply_dark_background(im.ring->renderer());
     if (!im.camera_placed) {
-      // Once (a single image at --scale N; animate keeps N = 1): the
-      // frame stays put along an animation.
+      // Once (at the first frame of an animation too): the frame stays put
+      // along an animation.
       if (im.style.scale != 1) scene::scale_line_widths(im.ring->renderer(), im.style.scale);
       im.ring->set_camera(im.camera);
     }
@@ -81,6 +79,7 @@ void FrameRenderer::render(const FrameState& state) {
   if (im.knee) {
     scene::KneeViewOptions o;
     o.font_scale = im.font_scale;
+    o.dark_background = im.style.background == Background::Dark;
     im.knee->update(state.knee, o);
   }
   im.win.window()->Render();

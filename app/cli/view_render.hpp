@@ -27,8 +27,9 @@ struct FrameState {
 
 class FrameRenderer {
  public:
-  // The window is size x style.scale; text and lines scale with it. Throws
-  // InvalidInput for --background dark with the knee view (drawn on light only).
+  // The window is size x style.scale; text and lines scale with it (set once,
+  // at the first frame). A dark background lightens the drawing's dark ink,
+  // the ring's and the knee view's alike.
   FrameRenderer(ViewKind view, ImageSize size, scene::SceneOptions ring_options, scene::CameraPreset camera,
                 const ImageStyle& style = {});
   ~FrameRenderer();

@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "png_image.hpp"
@@ -120,6 +122,9 @@ TEST(AnimateCli, BadInputExitsTwoAndWritesNothing) {
   expect_bad_input("animate --size 321x240 --out " + out + ".ogv", {"--size", "even"});
   expect_bad_input("animate --motion " + (dir / "missing.csv").string() + " --out " + out, {"missing.csv"});
   expect_bad_input("animate --knee-models pin,3,2 --out " + out, {"--knee-models", "pin,3,2"});
+  expect_bad_input("animate --background blue --out " + out, {"--background", "blue", "light, dark, transparent"});
+  expect_bad_input("animate --scale 9 --out " + out, {"--scale", "9", "[1, 8]"});
+  expect_bad_input("animate --background transparent --out " + out + ".ogv", {"--background transparent", "alpha"});
   EXPECT_TRUE(listing(dir).empty()) << "something was written in " << dir;
   // An existing directory with files is never mixed into.
   fs::create_directories(out);
@@ -167,6 +172,34 @@ TEST(RenderViewCli, KneeRingAndBoth) {
   expect_bad_input("render --view side --out " + (dir / "x.png").string(), {"--view", "side", "knee, ring, both"});
   expect_bad_input("render --view knee --knee-models 5 --out " + (dir / "x.png").string(), {"--knee-models", "5"});
   EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
+// Slides: a dark background for the knee view (render and animate), and
+// animate's --scale. The corners are the dark background, the drawing keeps
+// light ink (lightened labels and lines), and --scale 2 doubles the frame.
+TEST(RenderViewCli, DarkBackgroundAndScale) {
+  const fs::path dir = fresh("dark");
+  fs::create_directories(dir);
+  auto dark = [](const std::array<int, 3>& c) { return c[0] < 60 && c[1] < 60 && c[2] < 60; };
+  auto light = [](const std::array<int, 3>& c) { return c[0] > 170 && c[1] > 170 && c[2] > 170; };
+  const fs::path f = dir / "knee_dark.png";
+  const ProcessResult r = run_cli("render --view knee --theta-deg 60 --size 640x400 --background dark --out " + f.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image im = read_png(f.string());
+  ASSERT_EQ(im.width, 640);
+  for (const auto& [x, y] : {std::pair{2, 2}, {637, 2}, {2, 397}, {637, 397}})
+    EXPECT_TRUE(dark(im.rgb(x, y))) << "corner " << x << "," << y;
+  EXPECT_GT(count_pixels(im, 0, 0, 640, 400, light), 500) << "no light ink on the dark background";
+  const fs::path frames = fresh("dark_frames");
+  const ProcessResult a = run_cli("animate --view both --theta-deg 0:10:10 --size 320x200 --scale 2 --background dark "
+                                  "--out " + frames.string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(listing(frames).size(), 2u);
+  const Image fr = read_png((frames / "frame_0001.png").string());
+  EXPECT_EQ(fr.width, 640);
+  EXPECT_EQ(fr.height, 400);
+  EXPECT_TRUE(dark(fr.rgb(2, 2)));
+  EXPECT_TRUE(dark(fr.rgb(637, 397)));
 }
 
 }  // namespace

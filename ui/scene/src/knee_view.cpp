@@ -26,6 +26,7 @@
 
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
+#include "kneering/scene/image_style.hpp"
 #include "knee_drawing.hpp"
 #include "label_placement.hpp"
 
@@ -357,6 +358,8 @@ void KneeView::Impl::layout() {
   pd->SetLines(cells);
   vtkPolyDataMapper::SafeDownCast(leaders->GetMapper())->SetInputData(pd);
   leaders->GetProperty()->SetLineWidth(static_cast<float>(std::max(1.0, 1.2 * fs)));
+  // Slides: lighten the dark ink after every restyle (idempotent).
+  if (options.dark_background) apply_dark_background(renderer);
 }
 
 std::vector<KneeLabelBox> KneeView::labels() const { return impl_->placed; }

@@ -27,6 +27,7 @@ struct KneeViewInput {
 
 struct KneeViewOptions {
   double font_scale = 1.0;  // 1: readable on a 1600 x 1000 image
+  bool dark_background = false;  // slides: apply_dark_background after each layout (image_style.hpp)
 };
 
 // A label as laid out at the last render: pixels in the renderer's viewport,
