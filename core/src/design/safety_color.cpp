@@ -7,8 +7,6 @@
 namespace kneering {
 
 namespace {
-constexpr double kLo = 0.2, kHiFactor = 8.0;  // ends of the log scale
-
 Rgb mix(const unsigned char (&a)[3], const unsigned char (&b)[3], double t) {
   t = std::clamp(t, 0.0, 1.0);
   auto c = [t](unsigned char x, unsigned char y) { return (x + t * (y - x)) / 255.0; };
@@ -22,9 +20,9 @@ constexpr unsigned char kPassLight[3] = {166, 217, 106}, kPassDark[3] = {26, 120
 Rgb safety_rgb(double n, double target) {
   if (!(n > 0)) return mix(kFailDark, kFailDark, 0);
   const double l = std::log(n);
-  if (n < 1) return mix(kFailDark, kFailLight, (l - std::log(kLo)) / -std::log(kLo));
+  if (n < 1) return mix(kFailDark, kFailLight, (l - std::log(kSafetyScaleLo)) / -std::log(kSafetyScaleLo));
   if (n < target) return mix(kMarginalLow, kMarginalHigh, l / std::log(target));
-  return mix(kPassLight, kPassDark, (l - std::log(target)) / std::log(kHiFactor));
+  return mix(kPassLight, kPassDark, (l - std::log(target)) / std::log(kSafetyScaleHiFactor));
 }
 
 }  // namespace kneering

@@ -26,8 +26,8 @@ struct Mapped {
   state::DesignState state;
   state::DesignSpace map;
 };
-// The legend's log scale: n from kLegendLo to kLegendHiFactor * target (as safety_rgb).
-constexpr double kLegendLo = 0.2, kLegendHiFactor = 8.0;
+// The legend's log scale: that of safety_rgb.
+constexpr double kLegendLo = kSafetyScaleLo, kLegendHiFactor = kSafetyScaleHiFactor;
 }  // namespace
 
 QColor safety_color(double n, double target) {
@@ -429,7 +429,7 @@ void DesignSpaceView::cancel() {
   runner_->cancel();
 }
 
-bool DesignSpaceView::busy() const { return debounce_->isActive() || runner_->running() || awaiting_; }
+bool DesignSpaceView::busy() const { return debounce_->isActive() || runner_->running(); }
 
 bool DesignSpaceView::up_to_date() const { return !stale_ && map_ && map_->complete(); }
 
@@ -445,7 +445,6 @@ void DesignSpaceView::start() {
   cancel_->show();
   recompute_->hide();
   status_->setText(tr("computing the map of %1, R = %2 mm…").arg(QString::fromStdString(s.material)).arg(s.R_mm));
-  awaiting_ = true;
   runner_->start([s](const state::ReviewProgress& progress) -> ReviewResultPtr {
     auto m = std::make_shared<Mapped>();
     m->state = s;
@@ -456,7 +455,6 @@ void DesignSpaceView::start() {
 
 void DesignSpaceView::on_finished(std::shared_ptr<const state::DesignSpace> m, const state::DesignState& s,
                                   const QString& error) {
-  awaiting_ = false;
   progress_->hide();
   cancel_->hide();
   if (!m) {

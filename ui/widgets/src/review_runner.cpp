@@ -26,14 +26,14 @@ ReviewRunner::~ReviewRunner() {
   pool_->waitForDone();
 }
 
-bool ReviewRunner::running() const { return watcher_->isRunning() || pending_.has_value(); }
+bool ReviewRunner::running() const { return active_ || pending_.has_value(); }
 
 void ReviewRunner::cancel() {
   if (cancel_) cancel_->store(true);
 }
 
 void ReviewRunner::start(Job job) {
-  if (watcher_->isRunning()) {
+  if (active_) {  // also when done but not yet delivered: on_done runs the newest
     pending_ = std::move(job);
     cancel();
     return;
@@ -42,6 +42,7 @@ void ReviewRunner::start(Job job) {
 }
 
 void ReviewRunner::launch(Job job) {
+  active_ = true;
   cancel_ = std::make_shared<std::atomic<bool>>(false);
   auto flag = cancel_;
   QPointer<ReviewRunner> self(this);
@@ -68,6 +69,7 @@ void ReviewRunner::on_done() {
     launch(std::move(next));
     return;
   }
+  active_ = false;
   emit finished(result, error);
 }
 

@@ -21,14 +21,14 @@ SweepRunner::~SweepRunner() {
   watcher_->waitForFinished();
 }
 
-bool SweepRunner::running() const { return watcher_->isRunning() || pending_.has_value(); }
+bool SweepRunner::running() const { return active_ || pending_.has_value(); }
 
 void SweepRunner::cancel() {
   if (cancel_) cancel_->store(true);
 }
 
 void SweepRunner::start(const state::DesignState& s) {
-  if (watcher_->isRunning()) {
+  if (active_) {  // also when done but not yet delivered: on_done runs the newest
     pending_ = s;
     cancel();
     return;
@@ -37,6 +37,7 @@ void SweepRunner::start(const state::DesignState& s) {
 }
 
 void SweepRunner::launch(const state::DesignState& s) {
+  active_ = true;
   cancel_ = std::make_shared<std::atomic<bool>>(false);
   auto flag = cancel_;
   QPointer<SweepRunner> self(this);
@@ -63,6 +64,7 @@ void SweepRunner::on_done() {
     launch(next);
     return;
   }
+  active_ = false;
   emit finished(data, error);
 }
 

@@ -9,7 +9,9 @@ struct Rgb {
   double r = 0, g = 0, b = 0;  // 0..1
 };
 
-// n <= 0 or NaN: the darkest red. The log scale spans n = 0.2 .. 8 x target.
+// The log scale's ends: n = kSafetyScaleLo .. kSafetyScaleHiFactor x target.
+inline constexpr double kSafetyScaleLo = 0.2, kSafetyScaleHiFactor = 8.0;
+// n <= 0 or NaN: the darkest red.
 Rgb safety_rgb(double n, double target);
 
 }  // namespace kneering

@@ -32,7 +32,7 @@ class DesignSpaceView : public QWidget {
   void set_state(const state::DesignState& s);
   void recompute();
   void cancel();
-  // A map is pending or being computed, or its result is not shown yet.
+  // A map is pending or being computed (until its result is shown).
   bool busy() const;
   // The map shown (null before the first) and whether it is of the current state.
   const state::DesignSpace* map() const { return map_.get(); }
@@ -62,7 +62,6 @@ class DesignSpaceView : public QWidget {
   std::optional<state::DesignState> current_, requested_, map_state_;
   std::shared_ptr<const state::DesignSpace> map_;
   bool stale_ = true;  // the map (or its absence) is not of current_
-  bool awaiting_ = false;  // started, on_finished not yet run (the runner may be done already)
 };
 
 // The map itself (QPainter).

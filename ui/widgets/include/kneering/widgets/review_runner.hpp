@@ -44,6 +44,7 @@ class ReviewRunner : public QObject {
 
   QThreadPool* pool_;
   std::optional<Job> pending_;
+  bool active_ = false;  // launched, and its result not yet delivered (finished emitted)
   std::shared_ptr<std::atomic<bool>> cancel_;
   QFutureWatcher<std::pair<ReviewResultPtr, QString>>* watcher_;
 };

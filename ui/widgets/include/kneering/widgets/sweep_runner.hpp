@@ -36,6 +36,7 @@ class SweepRunner : public QObject {
   void on_done();
 
   std::optional<state::DesignState> pending_;
+  bool active_ = false;  // launched, and its result not yet delivered (finished emitted)
   std::shared_ptr<std::atomic<bool>> cancel_;
   QFutureWatcher<std::pair<SweepDataPtr, QString>>* watcher_;
 };
