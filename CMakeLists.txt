@@ -45,7 +45,8 @@ if(KNEERING_BUILD_APPS)
     CommonCore CommonDataModel CommonColor CommonTransforms FiltersCore FiltersSources
     FiltersGeneral FiltersModeling RenderingCore RenderingOpenGL2 RenderingFreeType
     RenderingAnnotation RenderingContext2D RenderingContextOpenGL2 ChartsCore
-    ViewsContext2D InteractionStyle InteractionWidgets IOImage ImagingCore IOOggTheora)
+    ViewsContext2D InteractionStyle InteractionWidgets IOImage ImagingCore IOOggTheora
+    IOGeometry IOXML)  # export: vtkSTLWriter, vtkXMLPolyDataWriter
   find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 endif()
 if(KNEERING_BUILD_APPS AND KNEERING_BUILD_GUI)

@@ -40,6 +40,13 @@ set(CLI_DRAW_SOURCES
   gait_draw.cpp
   osmesa_context.cpp
   osmesa_routing.cpp
+  cmd_report.cpp
+  report_pdf.cpp
+  report_figures.cpp
+  report_pages.cpp
+  report_session.cpp
+  cmd_export.cpp
+  ring_surface.cpp
 )
 
 add_library(kneering_cli_light STATIC ${CLI_LIGHT_SOURCES})
@@ -55,6 +62,9 @@ kneering_warnings(kneering-cli)
 add_executable(kneering-cli-draw ${CLI_DUAL_SOURCES} ${CLI_DRAW_SOURCES})
 target_compile_definitions(kneering-cli-draw PRIVATE KNEERING_VERSION="${PROJECT_VERSION}" KNEERING_CLI_DRAW=1)
 target_link_libraries(kneering-cli-draw PRIVATE ${OSMESA_LIBRARY} kneering_cli_light kneering::scene)
+# report: cairo writes the PDF (as the vector figures), the GUI session of the design (kneering::state).
+pkg_check_modules(CLI_CAIRO REQUIRED IMPORTED_TARGET cairo)
+target_link_libraries(kneering-cli-draw PRIVATE PkgConfig::CLI_CAIRO kneering::state)
 vtk_module_autoinit(TARGETS kneering-cli-draw MODULES ${VTK_LIBRARIES})
 set_target_properties(kneering-cli-draw PROPERTIES ENABLE_EXPORTS ON)
 kneering_warnings(kneering-cli-draw)

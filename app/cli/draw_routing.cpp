@@ -17,6 +17,8 @@ constexpr DrawCommandInfo kDrawCommands[] = {
     {"render", "One headless image of the 3D scene (OSMesa)"},
     {"figures", "Every figure of the paper as PNG + CSV, and the 3D scene"},
     {"animate", "One frame per sample of theta: numbered PNGs or an Ogg/Theora video"},
+    {"report", "The design review as a multi-page PDF (every option of assess, --out FILE.pdf)"},
+    {"export", "The ring's geometry: undeformed STL, deformed VTP with stress fields, PVD series"},
 };
 
 int g_argc = 0;

@@ -21,6 +21,9 @@
 
 #include "cli_common.hpp"
 #include "draw_routing.hpp"
+#if KNEERING_CLI_DRAW
+#include "report_commands.hpp"
+#endif
 #include "kneering/common/errors.hpp"
 #include "kneering/studies/study.hpp"
 
@@ -45,6 +48,8 @@ std::vector<Command> register_commands(CLI::App& app) {
   commands.push_back(register_render(app));
   commands.push_back(register_figures(app));
   commands.push_back(register_animate(app));
+  commands.push_back(register_report(app));
+  commands.push_back(register_export(app));
 #else
   // Listed in --help; never parsed here (main routes them first).
   for (const DrawCommandInfo& d : draw_commands())

@@ -40,3 +40,19 @@ vtk_module_autoinit(TARGETS test_knee_view MODULES ${VTK_LIBRARIES})
 # kneering-cli animate: PNG series, Ogg/Theora (ffprobe), bad input, Ctrl-C.
 kneering_add_gtest(test_animate_cli SOURCES test_animate_cli.cpp
   LIBS kneering_png_image kneering_test_support LABELS render)
+
+# kneering-cli report: the PDF through poppler-utils (pdfinfo, pdftotext,
+# pdftoppm) against assess --format json and the figures' PNGs.
+kneering_add_gtest(test_report_cli SOURCES test_report_cli.cpp
+  LIBS kneering_png_image kneering_test_support nlohmann_json::nlohmann_json LABELS render)
+
+# kneering-cli export: STL, VTP, PVD read back with VTK; the VTP rendered
+# in-process through the OSMesa routing (as test_knee_view).
+kneering_add_gtest(test_export_cli
+  SOURCES test_export_cli.cpp
+          ${PROJECT_SOURCE_DIR}/app/cli/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/osmesa_context.cpp
+  LIBS ${OSMESA_LIBRARY} kneering_png_image kneering_test_support nlohmann_json::nlohmann_json ${VTK_LIBRARIES}
+  LABELS render)
+target_include_directories(test_export_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
+set_target_properties(test_export_cli PROPERTIES ENABLE_EXPORTS ON)
+vtk_module_autoinit(TARGETS test_export_cli MODULES ${VTK_LIBRARIES})

@@ -20,6 +20,7 @@ set(KNEERING_WIDGETS_HEADERS
   include/kneering/widgets/view_area.hpp
   include/kneering/widgets/knee_view_widget.hpp
   include/kneering/widgets/animation_export.hpp
+  include/kneering/widgets/document_export.hpp
 )
 add_library(kneering_widgets STATIC
   ${KNEERING_WIDGETS_HEADERS}
@@ -37,6 +38,7 @@ add_library(kneering_widgets STATIC
   src/main_window_menus.cpp
   src/main_window_review.cpp
   src/review_runner.cpp
+  src/document_export.cpp
   src/verdict_panel.cpp
   src/design_space_view.cpp
   src/main_window_playback.cpp

@@ -22,6 +22,20 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int len
 }
 }  // namespace
 
+void paint_vector(vtkContextScene* scene, cairo_t* cr, int dpi) {
+  const int w = scene->GetSceneWidth(), h = scene->GetSceneHeight();
+  if (w <= 0 || h <= 0) throw std::runtime_error("paint_vector: the scene has not been rendered yet");
+  cairo_save(cr);
+  vtkNew<detail::CairoContextDevice2D> device;
+  device->SetTarget(cr, w, h, dpi);
+  vtkNew<vtkContext2D> painter;
+  painter->Begin(device);
+  scene->Paint(painter);
+  painter->End();
+  device->SetTarget(nullptr, w, h, dpi);
+  cairo_restore(cr);
+}
+
 std::vector<unsigned char> export_vector(vtkContextScene* scene, VectorFormat format, const Rgba& background,
                                          int dpi) {
   const int w = scene->GetSceneWidth(), h = scene->GetSceneHeight();
@@ -39,15 +53,7 @@ std::vector<unsigned char> export_vector(vtkContextScene* scene, VectorFormat fo
     cairo_set_source_rgba(cr, background[0], background[1], background[2], background[3]);
     cairo_paint(cr);
   }
-  {
-    vtkNew<detail::CairoContextDevice2D> device;
-    device->SetTarget(cr, w, h, dpi);
-    vtkNew<vtkContext2D> painter;
-    painter->Begin(device);
-    scene->Paint(painter);
-    painter->End();
-    device->SetTarget(nullptr, w, h, dpi);
-  }
+  paint_vector(scene, cr, dpi);
   cairo_destroy(cr);
   cairo_surface_finish(surface);
   const cairo_status_t status = cairo_surface_status(surface);

@@ -16,6 +16,7 @@
 #include "kneering/common/errors.hpp"
 #include "kneering/state/design_state_json.hpp"
 #include "kneering/widgets/controls_panel.hpp"
+#include "kneering/widgets/document_export.hpp"
 #include "kneering/widgets/main_window.hpp"
 #include "kneering/widgets/ring_view.hpp"
 #include "kneering/widgets/session_io.hpp"
@@ -37,6 +38,7 @@ void MainWindow::build_menus() {
   file->addSeparator();
   file->addAction(tr("Export view as &PNG…"), this, &MainWindow::export_png_dialog);
   file->addAction(tr("Export sweep as &CSV…"), this, &MainWindow::export_csv_dialog);
+  add_document_export_actions(file, this, [this] { return state_; });  // report, geometry
   add_export_animation_action(file);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);

@@ -10,6 +10,7 @@
 
 class vtkContextScene;
 class vtkRenderWindow;
+typedef struct _cairo cairo_t;
 
 namespace kneering::scene {
 
@@ -67,5 +68,9 @@ enum class VectorFormat { Pdf, Svg };
 using Rgba = std::array<double, 4>;
 std::vector<unsigned char> export_vector(vtkContextScene* scene, VectorFormat format, const Rgba& background,
                                          int dpi = 72);
+// The same painting into cr's current user space (1 scene pixel = 1 unit,
+// y down, the scene's top-left at the origin), for documents that place a
+// figure on a page (`kneering-cli report`). No background is painted.
+void paint_vector(vtkContextScene* scene, cairo_t* cr, int dpi = 72);
 
 }  // namespace kneering::scene

@@ -1,0 +1,112 @@
+#include "kneering/widgets/document_export.hpp"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMessageBox>
+#include <QProcess>
+#include <QProgressDialog>
+
+#include "kneering/widgets/animation_export.hpp"  // find_kneering_cli, design_cli_options
+
+namespace kneering::widgets {
+
+namespace {
+QString num(double v) { return QString::number(v, 'g', 12); }
+
+QString range(double a, double b, double step) { return num(a) + ":" + num(b) + ":" + num(step); }
+
+// Runs the CLI; a non-modal busy dialog can cancel it (the CLI then leaves no file).
+void run_cli(QWidget* parent, const QString& title, const QStringList& args, const QString& out) {
+  auto* process = new QProcess(parent);
+  process->setProcessChannelMode(QProcess::SeparateChannels);
+  process->setStandardOutputFile(QProcess::nullDevice());
+  auto* dialog = new QProgressDialog(QObject::tr("Writing %1…").arg(QFileInfo(out).fileName()),
+                                     QObject::tr("Cancel"), 0, 0, parent);
+  dialog->setWindowTitle(title);
+  dialog->setWindowModality(Qt::NonModal);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setMinimumDuration(0);
+  QObject::connect(dialog, &QProgressDialog::canceled, process, &QProcess::kill);
+  QObject::connect(process, &QProcess::finished, parent,
+                   [=](int code, QProcess::ExitStatus status) {
+                     const QString err = QString::fromUtf8(process->readAllStandardError()).trimmed();
+                     dialog->close();
+                     process->deleteLater();
+                     if (status == QProcess::NormalExit && code == 0) return;
+                     if (status != QProcess::NormalExit) return;  // cancelled
+                     QMessageBox::warning(parent, title, err.isEmpty() ? QObject::tr("kneering-cli failed") : err);
+                   });
+  QObject::connect(process, &QProcess::errorOccurred, parent, [=](QProcess::ProcessError e) {
+    if (e != QProcess::FailedToStart) return;
+    dialog->close();
+    QMessageBox::warning(parent, title, QObject::tr("Cannot start %1 (set KNEERING_CLI)").arg(process->program()));
+    process->deleteLater();
+  });
+  process->start(find_kneering_cli(), args);
+  dialog->show();
+}
+}  // namespace
+
+QStringList review_cli_options(const state::DesignState& s) {
+  QStringList a;
+  const QStringList all = design_cli_options(s);
+  // Only the ring's options: the view's (--knee-model, --color-by, --camera, --thickness-scale) are not assess's.
+  for (int i = 0; i < all.size(); ++i) {
+    if (all[i] == "--knee-model" || all[i] == "--color-by" || all[i] == "--camera" || all[i] == "--thickness-scale") {
+      ++i;
+      continue;
+    }
+    a << all[i];
+  }
+  if (s.material == "custom") {
+    a << "--yield-mpa" << num(s.custom.yield_mpa) << "--ultimate-mpa" << num(s.custom.ultimate_mpa)
+      << "--endurance-mpa" << num(s.custom.endurance_mpa);
+  } else {
+    if (s.strength.yield_mpa) a << "--yield-mpa" << num(*s.strength.yield_mpa);
+    if (s.strength.ultimate_mpa) a << "--ultimate-mpa" << num(*s.strength.ultimate_mpa);
+    if (s.strength.endurance_mpa) a << "--endurance-mpa" << num(*s.strength.endurance_mpa);
+  }
+  return a;
+}
+
+QStringList report_cli_args(const state::DesignState& s, const QString& out) {
+  const state::ReviewSettings& r = s.review;
+  return QStringList{"report"} << review_cli_options(s) << "--theta-deg"
+                               << range(r.theta_min_deg, r.theta_max_deg, r.theta_step_deg) << "--safety-target"
+                               << num(r.safety_target) << "--sensor-resolution-mm" << num(r.sensor_resolution_mm)
+                               << "--out" << out;
+}
+
+QStringList geometry_cli_args(const state::DesignState& s, const QString& out) {
+  const QString ext = QFileInfo(out).suffix().toLower();
+  if (ext != "stl" && ext != "vtp" && ext != "pvd") return {};
+  QStringList a{"export", "--format", ext};
+  a << review_cli_options(s);
+  if (ext == "vtp") a << "--theta-deg" << num(s.theta_deg);
+  if (ext == "pvd")
+    a << "--theta-deg" << range(s.review.theta_min_deg, s.review.theta_max_deg, s.review.theta_step_deg);
+  return a << "--out" << out;
+}
+
+void add_document_export_actions(QMenu* file, QWidget* parent, std::function<state::DesignState()> state) {
+  file->addAction(QObject::tr("Export &report…"), parent, [parent, state] {
+    const QString path = QFileDialog::getSaveFileName(parent, QObject::tr("Export report"), "kneering-report.pdf",
+                                                      QObject::tr("PDF (*.pdf)"));
+    if (!path.isEmpty()) run_cli(parent, QObject::tr("Export report"), report_cli_args(state(), path), path);
+  });
+  file->addAction(QObject::tr("Export &geometry…"), parent, [parent, state] {
+    const QString path = QFileDialog::getSaveFileName(
+        parent, QObject::tr("Export geometry"), "kneering-ring.stl",
+        QObject::tr("Undeformed ring, STL (*.stl);;Deformed ring at theta, VTK PolyData (*.vtp);;"
+                    "Sweep of the review range, ParaView series (*.pvd)"));
+    if (path.isEmpty()) return;
+    const QStringList args = geometry_cli_args(state(), path);
+    if (args.isEmpty())
+      return void(QMessageBox::warning(parent, QObject::tr("Export geometry"),
+                                       QObject::tr("'%1': the extension must be .stl, .vtp or .pvd").arg(path)));
+    run_cli(parent, QObject::tr("Export geometry"), args, path);
+  });
+}
+
+}  // namespace kneering::widgets
