@@ -51,7 +51,8 @@ kneering_add_gtest(test_report_cli SOURCES test_report_cli.cpp
 kneering_add_gtest(test_export_cli
   SOURCES test_export_cli.cpp
           ${PROJECT_SOURCE_DIR}/app/cli/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/osmesa_context.cpp
-  LIBS ${OSMESA_LIBRARY} kneering_png_image kneering_test_support nlohmann_json::nlohmann_json ${VTK_LIBRARIES}
+  LIBS ${OSMESA_LIBRARY} kneering::core kneering_png_image kneering_test_support nlohmann_json::nlohmann_json
+       ${VTK_LIBRARIES}
   LABELS render)
 target_include_directories(test_export_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
 set_target_properties(test_export_cli PROPERTIES ENABLE_EXPORTS ON)

@@ -8,6 +8,7 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -148,10 +149,10 @@ TEST(ExportCli, PvdHasOneStepPerAngleAndPerMotionSample) {
   const auto steps = pvd_steps(out);
   ASSERT_EQ(steps.size(), 5u);
   for (size_t i = 0; i < steps.size(); ++i) {
-    EXPECT_DOUBLE_EQ(steps[i].first, 15.0 * i);
+    EXPECT_DOUBLE_EQ(steps[i].first, 15.0 * static_cast<double>(i));
     auto pd = read_vtp(dir() + "/" + steps[i].second);
     ASSERT_NE(pd->GetFieldData()->GetArray("theta_deg"), nullptr) << steps[i].second;
-    EXPECT_NEAR(pd->GetFieldData()->GetArray("theta_deg")->GetTuple1(0), 15.0 * i, 1e-9);
+    EXPECT_NEAR(pd->GetFieldData()->GetArray("theta_deg")->GetTuple1(0), 15.0 * static_cast<double>(i), 1e-9);
   }
   const std::string motion = dir() + "/motion.csv";
   std::ofstream(motion) << "t_s,theta_deg\n0,5\n0.1,20\n0.2,40\n0.3,30\n0.4,10\n0.5,0\n";
@@ -160,7 +161,7 @@ TEST(ExportCli, PvdHasOneStepPerAngleAndPerMotionSample) {
   ASSERT_EQ(walk.size(), 6u);
   const double theta[] = {5, 20, 40, 30, 10, 0};
   for (size_t i = 0; i < walk.size(); ++i) {
-    EXPECT_NEAR(walk[i].first, 0.1 * i, 1e-12);
+    EXPECT_NEAR(walk[i].first, 0.1 * static_cast<double>(i), 1e-12);
     auto pd = read_vtp(dir() + "/" + walk[i].second);
     EXPECT_NEAR(pd->GetFieldData()->GetArray("theta_deg")->GetTuple1(0), theta[i], 1e-9);
   }

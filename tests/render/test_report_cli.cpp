@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -78,7 +79,9 @@ ProcessResult ReportCli::report_, ReportCli::assess_, ReportCli::text_, ReportCl
 TEST_F(ReportCli, HasEightPagesOneSectionEach) {
   ASSERT_EQ(report_.exit_code, 0) << report_.err;
   ASSERT_EQ(info_.exit_code, 0) << info_.err << " (pdfinfo: poppler-utils)";
-  EXPECT_NE(info_.out.find("Pages:          8\n"), std::string::npos) << info_.out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(info_.out, m, std::regex(R"(Pages:\s+(\d+))"))) << info_.out;
+  EXPECT_EQ(std::stoi(m[1]), 8);
   for (int p = 1; p <= 8; ++p) {
     const std::string t = page_text(p);
     for (int s = 0; s < 8; ++s)
@@ -101,7 +104,7 @@ TEST_F(ReportCli, NumbersEqualAssessJson) {
       const auto& v = summary[t[i]];
       if (v.is_number()) {
         EXPECT_TRUE(equal_to_printed(t[i + 1], v.get<double>())) << t[i];
-      } else if (v.is_string()) {
+      } else if (v.is_string() && i == 0) {  // a key that starts a line (not a word of the prose)
         EXPECT_EQ(t[i + 1], v.get<std::string>().substr(0, v.get<std::string>().find(' '))) << t[i];
       } else if (v.is_boolean()) {
         EXPECT_EQ(t[i + 1], v.get<bool>() ? "true" : "false") << t[i];
@@ -113,7 +116,9 @@ TEST_F(ReportCli, NumbersEqualAssessJson) {
   int numeric = 0;
   for (const auto& [k, v] : summary.items()) {
     if (v.is_number()) ++numeric;
-    if (v.is_number() || v.is_boolean()) EXPECT_TRUE(checked.count(k)) << k << " is not in the report";
+    if (v.is_number() || v.is_boolean()) {
+      EXPECT_TRUE(checked.count(k)) << k << " is not in the report";
+    }
   }
   EXPECT_GT(numeric, 25);
   EXPECT_GT(pairs, numeric);  // the sections repeat some of them
@@ -131,8 +136,11 @@ TEST_F(ReportCli, NumbersEqualAssessJson) {
       ++rows;
       for (size_t c = 0; c < columns.size(); ++c) {
         const auto& v = row[columns[c].get<std::string>()];
-        if (v.is_number()) EXPECT_TRUE(equal_to_printed(t[c], v.get<double>())) << columns[c] << " row " << t[0];
-        else EXPECT_EQ(t[c], "null") << columns[c];
+        if (v.is_number()) {
+          EXPECT_TRUE(equal_to_printed(t[c], v.get<double>())) << columns[c] << " row " << t[0];
+        } else {
+          EXPECT_EQ(t[c], "null") << columns[c];
+        }
       }
     }
   }
@@ -187,7 +195,7 @@ TEST_F(ReportCli, FiguresRasterizeWithInkWhereThePngsHaveIt) {
       agree += a[i] == b[i];
     }
     EXPECT_GT(inked, cols * rows / 10) << id << ": the PNG is nearly empty";
-    EXPECT_GE(agree, static_cast<int>(0.92 * a.size())) << id << ": " << base << ".png vs the PNG";
+    EXPECT_GE(agree, static_cast<int>(0.92 * static_cast<double>(a.size()))) << id << ": " << base << ".png vs the PNG";
     // The coloured series: where the PNG has them, so has the page.
     const int png_colour = count_pixels(png, 0, 0, png.width, png.height, is_coloured);
     const int page_colour = count_pixels(page, 0, 0, page.width, page.height, is_coloured);
