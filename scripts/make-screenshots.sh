@@ -68,6 +68,20 @@ fi
   --current-aspect 10 --current-h-mm 0.635 --out "$tmp_anim" >/dev/null
 cp "$tmp_anim/map_steel.png" "$out/explore_map_steel.png"
 
+# The design report (docs/CLI.md "report"): the Table 4 steel ring on the bio
+# knee, page 1 (design, verdict) and page 2 (strength) rasterized by pdftoppm;
+# the exported VTP read back by VTK and rendered coloured by von Mises (the
+# view of tests/render/test_export_cli, as ParaView shows it).
+if command -v pdftoppm >/dev/null; then
+  "$cli" report --knee bio --theta-deg 0:120:5 --out "$tmp_anim/report.pdf"
+  pdftoppm -r 110 -png -f 1 -l 1 -singlefile "$tmp_anim/report.pdf" "$out/report_page1"
+  pdftoppm -r 110 -png -f 2 -l 2 -singlefile "$tmp_anim/report.pdf" "$out/report_page2_strength"
+fi
+if [ -x "$build/tests/render/test_export_cli" ]; then
+  "$build/tests/render/test_export_cli" --gtest_filter='*RendersColouredByVonMises' >/dev/null
+  cp "$build/tests/render/out/export/export_vtp_vonmises.png" "$out/export_vtp_vonmises.png"
+fi
+
 # ---- GUI owner: the desktop window screenshot goes here (kneering --screenshot) ----
 # (needs an X server, e.g. xvfb-run -a -s "-screen 0 1280x1024x24" ...)
 # The whole window at 1280x800 (docs/GUI.md), skipped without the GUI or Xvfb.

@@ -26,3 +26,12 @@ kneering_add_gtest(test_gui_playback
   XVFB)
 target_compile_definitions(test_gui_playback PRIVATE KNEERING_CLI_EXE="$<TARGET_FILE:kneering-cli>")
 add_dependencies(test_gui_playback kneering-cli)
+
+# File → Export report… / Export geometry…: the command lines run kneering-cli.
+kneering_add_gtest(test_gui_document_export
+  SOURCES gui_test_main.cpp test_document_export.cpp
+  LIBS kneering::widgets kneering_test_support Qt6::Test
+  LABELS gui
+  XVFB)
+target_compile_definitions(test_gui_document_export PRIVATE KNEERING_CLI_EXE="$<TARGET_FILE:kneering-cli>")
+add_dependencies(test_gui_document_export kneering-cli)

@@ -12,6 +12,7 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkLookupTable.h>
 #include <vtkMassProperties.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -94,8 +95,10 @@ TEST(ExportCli, StlIsClosedWithTheDesignsExtentsAndVolume) {
     auto mass = vtkSmartPointer<vtkMassProperties>::New();
     mass->SetInputData(pd);
     mass->Update();
-    // Pappus: the b x h section swept along the half circle of radius R.
-    EXPECT_NEAR(mass->GetVolume() / (kPi * g.R * g.b * g.h), 1.0, 1e-3);
+    // Pappus: the b x h section swept along the half circle of radius R, here
+    // along 192 chords (docs/CLI.md "export"): pi R b h sin(pi/192) / (pi/192).
+    const double chords = std::sin(kPi / 192) / (kPi / 192);
+    EXPECT_NEAR(mass->GetVolume() / (kPi * g.R * g.b * g.h), chords, 2e-6);
   }
 }
 
@@ -190,6 +193,10 @@ TEST(ExportCli, VtpReadBackRendersColouredByVonMises) {
   ren->SetBackground(0.32, 0.34, 0.43);  // ParaView's default background
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(pd);
+  auto lut = vtkSmartPointer<vtkLookupTable>::New();  // blue (low) to red (high)
+  lut->SetHueRange(0.667, 0.0);
+  lut->Build();
+  mapper->SetLookupTable(lut);
   mapper->SetScalarRange(pd->GetPointData()->GetArray("von_mises_MPa")->GetRange());
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
@@ -202,13 +209,14 @@ TEST(ExportCli, VtpReadBackRendersColouredByVonMises) {
   ren->GetActiveCamera()->SetPosition(1, -2, 1.2);
   ren->GetActiveCamera()->SetViewUp(0, 0, 1);
   ren->ResetCamera();
+  ren->GetActiveCamera()->Zoom(1.5);
   win.window()->AddRenderer(ren);
   const auto png = win.render_png(1);
   const std::string path = dir() + "/export_vtp_vonmises.png";
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
   const Image im = decode_png(png);
   ASSERT_EQ(im.width, 1200);
-  // The default lookup table runs red (low) to blue (high): both ends are drawn.
+  // Both ends of the colour scale are drawn (the bar, and the ring from the feet to the middle).
   const int red = count_pixels(im, 0, 0, im.width, im.height, [](auto c) { return c[0] > 150 && c[2] < 80; });
   const int blue = count_pixels(im, 0, 0, im.width, im.height, [](auto c) { return c[2] > 150 && c[0] < 80; });
   EXPECT_GT(red, 200) << path;
