@@ -205,11 +205,13 @@ TEST(ExportCli, VtpReadBackRendersColouredByVonMises) {
   bar->SetLookupTable(mapper->GetLookupTable());
   bar->SetTitle("von_mises_MPa");
   bar->SetNumberOfLabels(5);
+  bar->SetPosition(0.9, 0.1);
+  bar->SetWidth(0.08);
   ren->AddActor2D(bar);
   ren->GetActiveCamera()->SetPosition(1, -2, 1.2);
   ren->GetActiveCamera()->SetViewUp(0, 0, 1);
   ren->ResetCamera();
-  ren->GetActiveCamera()->Zoom(1.5);
+  ren->GetActiveCamera()->Zoom(1.1);
   win.window()->AddRenderer(ren);
   const auto png = win.render_png(1);
   const std::string path = dir() + "/export_vtp_vonmises.png";
