@@ -5,6 +5,7 @@
 // the same renders (--keep-figures).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -58,7 +59,11 @@ std::vector<std::string> tokens(const std::string& line) {
 class ReportCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = test_output_dir("report");
+    // One directory per test process (ctest runs each test alone, in parallel).
+    std::string name = "report_" + ::testing::GTEST_FLAG(filter);
+    for (char& c : name)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
+    dir_ = test_output_dir(name);
     for (const auto& e : fs::directory_iterator(dir_)) fs::remove_all(e.path());
     pdf_ = dir_ + "/report.pdf";
     report_ = run_cli(std::string("report ") + kDesign + " --out " + pdf_ + " --keep-figures " + dir_ + "/fig");
@@ -205,7 +210,7 @@ TEST_F(ReportCli, FiguresRasterizeWithInkWhereThePngsHaveIt) {
 }
 
 TEST(ReportCliInput, BadInputExits2AndWritesNothing) {
-  const std::string out = test_output_dir("report") + "/bad.pdf";
+  const std::string out = test_output_dir("report_bad_input") + "/bad.pdf";
   fs::remove(out);
   for (const char* args : {"--h-mm -1", "--theta-deg 0:200:10", "--no-such-option 3", "--safety-target 0"}) {
     const ProcessResult r = run_cli(std::string("report ") + args + " --out " + out);
