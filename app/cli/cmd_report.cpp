@@ -6,12 +6,15 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "assess_table.hpp"
 #include "headless_render.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
+#include "kneering/motion/gait_figures.hpp"
+#include "kneering/motion/motion_file.hpp"
 #include "kneering/studies/study.hpp"
 #include "output_files.hpp"
 #include "report_commands.hpp"
@@ -30,7 +33,24 @@ namespace {
 struct ReportArgs {
   std::string out;
   std::string keep_figures;
+  std::optional<std::string> motion, coordinate;  // section 5 over a recorded motion (as gait)
+  std::optional<int> flexion_sign;
 };
+
+// The wearer's figures over a.motion (gait's forces and stresses), none without it.
+std::vector<FigureData> motion_figures(const ReportArgs& a, const RingCliOptions& ro, const RingDesign& d) {
+  if (!a.motion) return {};
+  MotionReadOptions mo;
+  mo.coordinate = a.coordinate;
+  mo.flexion_sign = a.flexion_sign;
+  const Motion m = read_motion(*a.motion, mo);
+  for (const std::string& w : m.warnings) std::cerr << "kneering-cli: warning: " << w << "\n";
+  const GaitResult g = run_gait(m, RingModel(d, shooting_options(ro), formulation(ro)));
+  std::vector<FigureData> out;
+  for (FigureData& f : gait_figures(g, d.material))
+    if (f.id == "gait_forces" || f.id == "gait_stress") out.push_back(std::move(f));
+  return out;
+}
 
 std::string quoted(const std::string& s) {
   if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_.:/=,+") ==
@@ -132,10 +152,15 @@ int run_report(const ReportArgs& a, const std::vector<std::string>& forwarded) {
     std::cerr << "kneering-cli: report: the ring did not converge at " << in.review.failure << "\n";
     return kExitNotConverged;
   }
+  in.motion_figures = motion_figures(a, ro, in.review.design);
+  if (a.motion) in.motion_name = *a.motion;
   render_views(ro, in);
   in.version = KNEERING_VERSION;
   std::vector<std::string> report_args{"report"};
   report_args.insert(report_args.end(), forwarded.begin(), forwarded.end());
+  if (a.motion) report_args.insert(report_args.end(), {"--motion", *a.motion});
+  if (a.coordinate) report_args.insert(report_args.end(), {"--coordinate", *a.coordinate});
+  if (a.flexion_sign) report_args.insert(report_args.end(), {"--flexion-sign", std::to_string(*a.flexion_sign)});
   report_args.insert(report_args.end(), {"--out", a.out});
   in.report_command = command_line(report_args);
   std::vector<std::string> assess_args{"assess"};
@@ -178,6 +203,9 @@ Command register_report(CLI::App& app) {
   sub->add_option("--out", a->out, "output PDF file (written whole or not at all)")->required();
   sub->add_option("--keep-figures", a->keep_figures,
                   "also write the figures' PNGs (the same renders), scene.png, knee.png and layout.json here");
+  sub->add_option("--motion", a->motion, "section 5 also over this recorded motion (.mot/.sto/.csv, as gait)");
+  sub->add_option("--coordinate", a->coordinate, "with --motion: the column to read (as gait)");
+  sub->add_option("--flexion-sign", a->flexion_sign, "with --motion: 1 | -1 (as gait)")->check(CLI::IsMember({1, -1}));
   sub->allow_extras();
   return {sub, [a, sub] { return run_report(*a, sub->remaining()); }};
 }

@@ -172,6 +172,9 @@ void figure_sections(PdfDocument& doc, const ReportInput& in, nlohmann::json& la
   figure(doc, in, wearer_figure(in.review), 0.45, layout);
   numbers(doc, s, {"max_delta_f_n_N", "max_delta_f_theta_N", "max_delta_tau_a_Nm", "delta_f_n_pct",
                    "delta_f_theta_pct", "delta_tau_a_pct"});
+  if (in.motion_figures.empty()) return;
+  doc.heading("Over the motion " + in.motion_name + " (as kneering-cli gait)");
+  for (const FigureData& f : in.motion_figures) figure(doc, in, f, f.id == "gait_forces" ? 0.75 : 0.45, layout);
 }
 
 void scene_section(PdfDocument& doc, const ReportInput& in) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "kneering/design/assessment.hpp"
+#include "kneering/studies/figure_data.hpp"
 #include "report_pdf.hpp"
 
 namespace kneering::cli {
@@ -19,6 +20,8 @@ struct ReportInput {
   double scene_theta_deg = 0;
   std::string version, report_command, assess_command;
   std::string session_json, session_note;
+  std::vector<FigureData> motion_figures;  // --motion: gait's forces and stresses over time
+  std::string motion_name;
   std::string keep_figures;        // directory for the figures' PNGs and layout.json (empty: none)
 };
 

@@ -108,8 +108,11 @@ void PdfDocument::text(const std::string& s, double size, bool mono) {
   while (std::getline(lines, line)) {
     ensure(size * kLine);
     font(size, false, mono);
-    // Monospace keeps its indentation (JSON): no re-wrapping of spaces.
-    const std::vector<std::string> parts = mono ? std::vector<std::string>{line} : wrap(line, text_width());
+    // Monospace keeps its indentation (JSON) unless the line is too long (a command).
+    cairo_text_extents_t e;
+    cairo_text_extents(cr_, line.c_str(), &e);
+    const std::vector<std::string> parts =
+        mono && e.x_advance <= text_width() ? std::vector<std::string>{line} : wrap(line, text_width());
     for (const std::string& p : parts) {
       ensure(size * kLine);
       font(size, false, mono);

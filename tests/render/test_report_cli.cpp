@@ -209,6 +209,32 @@ TEST_F(ReportCli, FiguresRasterizeWithInkWhereThePngsHaveIt) {
   }
 }
 
+// --motion: section 5 also over the recording (gait's force and stress figures).
+TEST(ReportCliInput, MotionAddsTheWearerOverTime) {
+  const std::string dir = test_output_dir("report_motion");
+  const std::string pdf = dir + "/motion.pdf";
+  const std::string csv = dir + "/motion.csv";
+  {
+    std::ofstream m(csv);  // 1 s of flexion at 100 Hz (gait's default low-pass needs > 12 Hz sampling)
+    m << "t_s,theta_deg\n";
+    for (int i = 0; i <= 100; ++i) m << 0.01 * i << "," << 30 + 25 * std::sin(2 * 3.14159265358979 * 0.01 * i) << "\n";
+  }
+  const ProcessResult r = run_cli("report --theta-deg 0:60:20 --motion " + csv + " --out " + pdf + " --keep-figures " +
+                                  dir + "/fig");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = run_process("pdftotext -layout " + pdf + " -").out;
+  EXPECT_NE(text.find("Over the motion"), std::string::npos);
+  EXPECT_NE(text.find("report --theta-deg 0:60:20 --motion"), std::string::npos);  // the reproducing command
+  EXPECT_NE(text.find(csv), std::string::npos);
+  const auto layout = nlohmann::json::parse(slurp(dir + "/fig/layout.json"));
+  std::set<std::string> ids;
+  for (const auto& f : layout["figures"]) ids.insert(f["id"].get<std::string>());
+  EXPECT_EQ(ids, (std::set<std::string>{"report_strength", "report_fatigue", "report_sensor", "report_wearer",
+                                        "gait_forces", "gait_stress"}));
+  EXPECT_EQ(run_cli("report --motion " + dir + "/missing.csv --out " + dir + "/x.pdf").exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir + "/x.pdf"));
+}
+
 TEST(ReportCliInput, BadInputExits2AndWritesNothing) {
   const std::string out = test_output_dir("report_bad_input") + "/bad.pdf";
   fs::remove(out);
