@@ -25,6 +25,7 @@ set(ROD_SOURCES
   src/rod/rod_problem.cpp
   src/rod/rod_problem_json.cpp
   src/rod/rod_solver.cpp
+  src/rod/shooting_normalization.cpp
 )
 set(RING_SOURCES
   src/ring/ring.cpp

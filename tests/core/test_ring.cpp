@@ -223,6 +223,33 @@ TEST(Ring, SweepMatchesColdSolves) {
   EXPECT_EQ(calls, 3);
 }
 
+// The sweep's predictor (extrapolation through earlier solutions, Broyden
+// corrections carried in the Jacobian) changes where Newton starts, never
+// where it ends: a flexion cycle with its turn, a motion-like sequence with
+// near repeats and uneven steps, on the pin and the bio knee, each angle
+// within 1e-9 (normalized) of a cold solve.
+TEST(Ring, SweepOverCyclesAndUnevenStepsMatchesColdSolves) {
+  for (const bool bio : {false, true}) {
+    RingDesign d = design(10);
+    if (bio) d.knee = KneeJoint::Bio;
+    const RingModel model(d);
+    std::vector<double> deg;
+    for (int i = 0; i <= 120; i += 2) deg.push_back(i);
+    for (int i = 118; i >= 0; i -= 2) deg.push_back(i);
+    for (double t : {30.0, 30.0, 30.001, 31.5, 31.0, 45.0, 44.0, 10.0}) deg.push_back(t);
+    std::vector<double> thetas;
+    for (double t : deg) thetas.push_back(deg_to_rad(t));
+    const auto sweep = model.sweep(thetas);
+    ASSERT_EQ(sweep.size(), thetas.size()) << sweep.back().summary.BriefReport();
+    for (size_t i : {size_t{7}, size_t{60}, size_t{61}, size_t{90}, size_t{121}, size_t{122}, size_t{123},
+                     size_t{124}, size_t{126}, size_t{127}, size_t{128}}) {
+      const RingSolution cold = model.solve(thetas[i]);
+      ASSERT_TRUE(sweep[i].summary.IsSolutionUsable()) << i;
+      EXPECT_LT(normalized_diff(sweep[i], cold, d), 1e-9) << (bio ? "bio " : "pin ") << deg[i] << " deg, #" << i;
+    }
+  }
+}
+
 TEST(Ring, ShapeHasStationsFramesAndLoads) {
   RingModel model(design(2));
   const RingSolution s = model.solve(pi / 4);

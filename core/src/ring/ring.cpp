@@ -163,37 +163,77 @@ RingSolution RingModel::solve(double theta, const RingSolveRequest& request) con
   return out;
 }
 
-// Continuation: each solve starts from the quadratic extrapolation of the
-// three previous converged solutions (fewer at the start) and reuses the
-// previous Jacobian as a chord Jacobian.
+namespace {
+// Lagrange extrapolation to theta through the last (up to) kOrder + 1
+// solutions: order 5 leaves about 1e-9 of residual at 1 deg steps, where
+// quadratic extrapolation leaves 1e-6 (docs/SOLVER.md "Sweeps").
+constexpr int kOrder = 5;
+void extrapolate(const std::vector<RingSolution>& done, double theta, RingSolution& guess) {
+  const int n = static_cast<int>(done.size());
+  // Points used: those reached by steps in the direction of theta of about
+  // its size (a turn or a near repeat of theta, as in a motion, would make
+  // the polynomial wild).
+  const double d0 = theta - done[n - 1].theta;
+  int k = 1;
+  while (k < std::min(n, kOrder + 1) && done[n - 1 - k].unknowns.size() == guess.unknowns.size()) {
+    const double step = done[n - k].theta - done[n - 1 - k].theta;
+    if (!(step * d0 > 0 && std::abs(step) <= 4 * std::abs(d0) && 4 * std::abs(step) >= std::abs(d0))) break;
+    ++k;
+  }
+  if (k < 2) return;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(guess.unknowns.size());
+  for (int a = 0; a < k; ++a) {
+    double w = 1;
+    const double ta = done[n - 1 - a].theta;
+    for (int b = 0; b < k; ++b) {
+      if (b == a) continue;
+      const double tb = done[n - 1 - b].theta;
+      if (ta == tb) return;
+      w *= (theta - tb) / (ta - tb);
+    }
+    x += w * done[n - 1 - a].unknowns;
+  }
+  guess.unknowns = x;
+}
+}  // namespace
+
+// With tangents: Taylor in theta, x + dt x' + dt^2/2 x'' (x'' from the last two tangents).
+void predict_in_theta(const std::vector<RingSolution>& done, double theta, RingSolution& guess,
+                      Eigen::VectorXd& tangent_guess) {
+  const RingSolution& a = done.back();
+  guess.summary = a.summary;
+  guess.unknowns = a.unknowns;
+  guess.jacobian = a.jacobian;
+  tangent_guess.resize(0);
+  if (!a.has_tangent || a.tangent.size() != a.unknowns.size()) return extrapolate(done, theta, guess);
+  const double dt = theta - a.theta;
+  guess.unknowns += dt * a.tangent;
+  tangent_guess = a.tangent;
+  if (done.size() < 2) return;
+  const RingSolution& b = done[done.size() - 2];
+  if (!b.has_tangent || b.tangent.size() != a.tangent.size() || b.theta == a.theta) return;
+  const Eigen::VectorXd second = (a.tangent - b.tangent) / (a.theta - b.theta);
+  guess.unknowns += 0.5 * dt * dt * second;
+  tangent_guess += dt * second;
+}
+
+// Continuation in theta (docs/SOLVER.md "Sweeps"): each solve starts from
+// predict_in_theta (order-5 extrapolation of the previous solutions) with the
+// previous Jacobian and its Broyden corrections as the chord Jacobian.
 std::vector<RingSolution> RingModel::sweep(const std::vector<double>& thetas, const SweepProgress& progress) const {
   std::vector<RingSolution> out;
   out.reserve(thetas.size());
   for (size_t i = 0; i < thetas.size(); ++i) {
     RingSolution guess;
+    Eigen::VectorXd unused_tangent;
     const RingSolution* warm = nullptr;
     if (i >= 1) {
-      const RingSolution& a = out[i - 1];
-      guess.summary = a.summary;
-      guess.unknowns = a.unknowns;
-      guess.jacobian = a.jacobian;
-      if (i >= 3) {
-        // Quadratic (Lagrange) extrapolation through the last three solutions.
-        const RingSolution &b = out[i - 2], &c = out[i - 3];
-        const double t = thetas[i], ta = a.theta, tb = b.theta, tc = c.theta;
-        if (ta != tb && tb != tc && ta != tc) {
-          const double la = (t - tb) * (t - tc) / ((ta - tb) * (ta - tc));
-          const double lb = (t - ta) * (t - tc) / ((tb - ta) * (tb - tc));
-          const double lc = (t - ta) * (t - tb) / ((tc - ta) * (tc - tb));
-          guess.unknowns = la * a.unknowns + lb * b.unknowns + lc * c.unknowns;
-        }
-      } else if (i == 2 && a.theta != out[0].theta) {
-        const double t = (thetas[i] - a.theta) / (a.theta - out[0].theta);  // secant
-        guess.unknowns += t * (a.unknowns - out[0].unknowns);
-      }
+      predict_in_theta(out, thetas[i], guess, unused_tangent);
       warm = &guess;
     }
-    out.push_back(solve(thetas[i], warm));
+    RingSolution s = solve(thetas[i], warm);
+    if (!s.summary.IsSolutionUsable() && i >= 1) s = solve(thetas[i], &out.back());  // plain continuation
+    out.push_back(std::move(s));
     if (!out.back().summary.IsSolutionUsable()) break;
     if (progress && !progress(static_cast<int>(i + 1), static_cast<int>(thetas.size()))) break;
   }

@@ -77,6 +77,15 @@ struct RingSolveRequest {
   const Eigen::VectorXd* tangent_guess = nullptr;  // d unknowns/dtheta of a nearby solution
 };
 
+// The start of a theta-continuation at theta from the converged solutions done
+// (in order; done.back() the nearest): its unknowns and Jacobian, moved along
+// the tangent when the solutions have one (x + dt x' + dt^2/2 x''), else by
+// extrapolation through up to six previous solutions reached by steps of
+// about dt in the same direction; and the predicted tangent (empty when the
+// solutions have none). docs/SOLVER.md "Sweeps".
+void predict_in_theta(const std::vector<RingSolution>& done, double theta, RingSolution& guess,
+                      Eigen::VectorXd& tangent_guess);
+
 // Progress of a sweep: (done, total); return false to cancel.
 using SweepProgress = std::function<bool(int done, int total)>;
 
@@ -103,7 +112,7 @@ class RingModel {
   RingSolution solve(double theta, const RingSolveRequest& request) const;
 
   // Continuation over thetas (in the given order), each warm-started from the
-  // previous converged one. Stops at the first failure (its summary says why)
+  // previous converged one by predict_in_theta. Stops at the first failure (its summary says why)
   // or when progress returns false.
   std::vector<RingSolution> sweep(const std::vector<double>& thetas,
                                   const SweepProgress& progress = {}) const;
