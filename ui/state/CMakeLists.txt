@@ -3,6 +3,8 @@
 add_library(kneering_state STATIC
   src/design_state.cpp
   src/design_state_json.cpp
+  src/design_fields.cpp
+  src/compare.cpp
   src/sweep_data.cpp
   src/review.cpp
   src/label_boxes.cpp

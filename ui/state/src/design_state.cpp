@@ -5,23 +5,9 @@
 #include <tuple>
 
 #include "kneering/common/errors.hpp"
+#include "kneering/state/design_fields.hpp"
 
 namespace kneering::state {
-
-namespace {
-void require_member(const std::string& what, const std::string& value,
-                    const std::vector<std::string>& allowed) {
-  if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
-  std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  throw InvalidInput(what + " '" + value + "' is unknown (allowed: " + list + ")");
-}
-void require_int(const std::string& name, int value, int lo, int hi) {
-  if (value >= lo && value <= hi) return;
-  throw InvalidInput(name + " = " + std::to_string(value) + " is out of range [" + std::to_string(lo) +
-                     ", " + std::to_string(hi) + "]");
-}
-}  // namespace
 
 const std::vector<std::string>& material_names() {
   static const std::vector<std::string> names = [] {
@@ -49,13 +35,13 @@ KneeJoint DesignState::ring_joint() const {
 
 Material DesignState::material_value() const {
   if (material == "custom")
-    return Material{"custom",          custom.E_gpa * 1e9,         custom.nu,
-                    custom.density,    custom.yield_mpa * 1e6,     custom.ultimate_mpa * 1e6,
-                    custom.endurance_mpa * 1e6};
+    return Material{"custom",       gpa_to_pa(custom.E_gpa),        custom.nu,
+                    custom.density, mpa_to_pa(custom.yield_mpa),    mpa_to_pa(custom.ultimate_mpa),
+                    mpa_to_pa(custom.endurance_mpa)};
   Material m = material_by_name(material);
-  if (strength.yield_mpa) m.yield = *strength.yield_mpa * 1e6;
-  if (strength.ultimate_mpa) m.ultimate = *strength.ultimate_mpa * 1e6;
-  if (strength.endurance_mpa) m.endurance = *strength.endurance_mpa * 1e6;
+  if (strength.yield_mpa) m.yield = mpa_to_pa(*strength.yield_mpa);
+  if (strength.ultimate_mpa) m.ultimate = mpa_to_pa(*strength.ultimate_mpa);
+  if (strength.endurance_mpa) m.endurance = mpa_to_pa(*strength.endurance_mpa);
   return m;
 }
 
@@ -68,36 +54,7 @@ std::vector<double> review_grid_deg(const ReviewSettings& r) {
 }
 
 void DesignState::validate() const {
-  require_in_range("theta", theta_deg, 0, kThetaMaxDeg, "deg");
-  require_member("material", material, material_names());
-  if (material == "custom") {
-    require_in_range("custom E", custom.E_gpa, 1e-6, 1e4, "GPa");
-    require_in_range("custom nu", custom.nu, -0.999, 0.499);
-    require_in_range("custom density", custom.density, 0, 1e5, "kg/m^3");
-  }
-  {
-    const Material m = material_value();  // strengths (MODEL.md §8), MPa
-    require_in_range("yield strength", m.yield * 1e-6, 1e-3, 1e5, "MPa");
-    require_in_range("ultimate strength", m.ultimate * 1e-6, m.yield * 1e-6, 1e5, "MPa");
-    require_in_range("endurance strength", m.endurance * 1e-6, 1e-3, m.ultimate * 1e-6, "MPa");
-  }
-  require_in_range("review theta min", review.theta_min_deg, 0, kThetaMaxDeg - 0.5, "deg");
-  require_in_range("review theta max", review.theta_max_deg, review.theta_min_deg + 0.5, kThetaMaxDeg, "deg");
-  require_in_range("review theta step", review.theta_step_deg, 0.5, 20, "deg");
-  require_in_range("safety target", review.safety_target, 1, 10);
-  require_in_range("sensor resolution", review.sensor_resolution_mm, 1e-6, 1, "mm");
-  require_in_range("b/h", aspect, kAspectMin, kAspectMax);
-  require_in_range("h", h_mm, kHMinMm, kHMaxMm, "mm");
-  require_in_range("R", R_mm, kRMinMm, kRMaxMm, "mm");
-  require_in_range("b", b_mm(), 0, R_mm, "mm");
-  require_int("solver nodes", solver.nodes, 2, 200);
-  require_int("solver steps per segment", solver.steps_per_segment, 1, 10000);
-  require_in_range("solver tolerance", solver.tolerance, 1e-15, 1e-2);
-  require_int("solver max iterations", solver.max_iterations, 1, 1000);
-  require_member("colour field", view.color, color_field_names());
-  require_member("camera", view.camera, camera_names());
-  require_in_range("thickness scale", view.thickness_scale, 1, 50);
-  require_in_range("sweep step", sweep.step_deg, 0.5, 20, "deg");
+  validate_fields(*this);  // every field of the table (design_fields.cpp), in its order
   require_in_range("flexion rate omega", omega_rad_s, -100, 100, "rad/s");
   require_in_range("flexion acceleration alpha", alpha_rad_s2, -1e5, 1e5, "rad/s^2");
 }

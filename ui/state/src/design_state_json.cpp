@@ -3,11 +3,13 @@
 #include "kneering/state/design_state_json.hpp"
 
 #include <climits>
+#include <map>
 #include <cstdint>
 #include <set>
 #include <type_traits>
 
 #include "kneering/common/errors.hpp"
+#include "kneering/state/design_fields.hpp"
 
 namespace kneering::state {
 
@@ -15,13 +17,6 @@ using nlohmann::json;
 using nlohmann::ordered_json;
 
 namespace {
-
-std::string jacobian_name(JacobianKind k) { return k == JacobianKind::FiniteDifference ? "fd" : "variational"; }
-JacobianKind jacobian_from(const std::string& s) {
-  if (s == "fd") return JacobianKind::FiniteDifference;
-  if (s == "variational") return JacobianKind::Variational;
-  throw InvalidInput("jacobian '" + s + "' is unknown (allowed: variational, fd)");
-}
 
 // A value for a message: scalars as written (cut at 40 characters), containers by type.
 std::string shown(const json& v) {
@@ -78,20 +73,21 @@ class Reader {
   std::set<std::string> seen_;
 };
 
-template <class E, class Parse>
-void get_enum(Reader& r, const char* key, E& value, Parse parse, std::string current) {
-  r.get(key, current);
-  value = parse(current);
-}
-
-}  // namespace
-
-ordered_json to_json(const DesignState& s) {
-  ordered_json j;
-  j["format"] = kSessionFormat;
-  j["version"] = kSessionVersion;
-  j["theta_deg"] = s.theta_deg;
-  j["material"] = s.material;
+// The table's fields (design_fields.hpp) at their key paths; the custom
+// material, the strength overrides and the presentation flag by hand.
+void write_design(const DesignState& s, ordered_json& j) {
+  for (const FieldSpec& f : design_fields()) {
+    if (f.json.empty()) continue;
+    const auto dot = f.json.find('.');
+    ordered_json& at = dot == std::string::npos ? j[f.json] : j[f.json.substr(0, dot)][f.json.substr(dot + 1)];
+    switch (f.kind) {
+      case FieldKind::Choice: at = f.get_text(s); break;
+      case FieldKind::Flag: at = f.get(s) != 0.0; break;
+      case FieldKind::Integer: at = static_cast<int>(f.get(s)); break;
+      case FieldKind::Number: at = f.get(s); break;
+    }
+  }
+  j["view"]["presentation"] = s.view.presentation;
   j["custom_material"] = {{"E_gpa", s.custom.E_gpa},
                           {"nu", s.custom.nu},
                           {"density_kg_m3", s.custom.density},
@@ -104,47 +100,34 @@ ordered_json to_json(const DesignState& s) {
   if (s.strength.ultimate_mpa) strength["ultimate_mpa"] = *s.strength.ultimate_mpa;
   if (s.strength.endurance_mpa) strength["endurance_mpa"] = *s.strength.endurance_mpa;
   j["strength_override"] = strength;
-  j["section"] = {{"aspect", s.aspect}, {"h_mm", s.h_mm}, {"R_mm", s.R_mm}};
-  j["knee_model"] = std::string(to_string(s.knee_model));
-  j["offsets"] = std::string(to_string(s.offsets));
-  j["torsion"] = std::string(to_string(s.torsion));
-  j["self_weight"] = s.self_weight;
-  j["solver"] = {{"formulation", std::string(to_string(s.solver.formulation))},
-                 {"nodes", s.solver.nodes},
-                 {"steps_per_segment", s.solver.steps_per_segment},
-                 {"tolerance", s.solver.tolerance},
-                 {"max_iterations", s.solver.max_iterations},
-                 {"jacobian", jacobian_name(s.solver.jacobian)}};
-  j["view"] = {{"color", s.view.color},
-               {"camera", s.view.camera},
-               {"thickness_scale", s.view.thickness_scale},
-               {"show_ghost", s.view.show_ghost},
-               {"show_knee", s.view.show_knee},
-               {"presentation", s.view.presentation}};
-  j["sweep"] = {{"step_deg", s.sweep.step_deg}};
-  j["review"] = {{"theta_min_deg", s.review.theta_min_deg},
-                 {"theta_max_deg", s.review.theta_max_deg},
-                 {"theta_step_deg", s.review.theta_step_deg},
-                 {"safety_target", s.review.safety_target},
-                 {"sensor_resolution_mm", s.review.sensor_resolution_mm}};
-  return j;
 }
 
-DesignState from_json(const json& j) {
-  DesignState s;
-  Reader top(j, "");
-  std::string format;
-  int version = 0;
-  if (!top.get("format", format)) throw InvalidInput("session: 'format' is missing (expected '" + std::string(kSessionFormat) + "')");
-  if (!top.get("version", version))
-    throw InvalidInput("session: 'version' is missing (this build reads version " + std::to_string(kSessionVersion) + ")");
-  if (format != kSessionFormat)
-    throw InvalidInput("session: 'format' is '" + format + "', expected '" + kSessionFormat + "'");
-  if (version != kSessionVersion)
-    throw InvalidInput("session: 'version' is " + std::to_string(version) + ", this build reads version " +
-                       std::to_string(kSessionVersion));
-  top.get("theta_deg", s.theta_deg);
-  top.get("material", s.material);
+void read_field(const FieldSpec& f, Reader& r, const char* key, DesignState& s) {
+  switch (f.kind) {
+    case FieldKind::Choice: {
+      std::string v;
+      if (r.get(key, v)) f.set_text(s, v);
+      break;
+    }
+    case FieldKind::Flag: {
+      bool v = false;
+      if (r.get(key, v)) f.set(s, v ? 1.0 : 0.0);
+      break;
+    }
+    case FieldKind::Integer: {
+      int v = 0;
+      if (r.get(key, v)) f.set(s, v);
+      break;
+    }
+    case FieldKind::Number: {
+      double v = 0;
+      if (r.get(key, v)) f.set(s, v);
+      break;
+    }
+  }
+}
+
+void read_material(Reader& top, DesignState& s) {
   Reader custom = top.child("custom_material");
   custom.get("E_gpa", s.custom.E_gpa);
   custom.get("nu", s.custom.nu);
@@ -161,54 +144,87 @@ DesignState from_json(const json& j) {
     if (strength.get(key, v)) *value = v;
   }
   strength.finish();
-  Reader section = top.child("section");
-  section.get("aspect", s.aspect);
-  section.get("h_mm", s.h_mm);
-  section.get("R_mm", s.R_mm);
-  section.finish();
-  get_enum(top, "knee_model", s.knee_model, knee_model_from_string, std::string(to_string(s.knee_model)));
-  get_enum(top, "offsets", s.offsets, offsets_from_string, std::string(to_string(s.offsets)));
-  get_enum(top, "torsion", s.torsion, torsion_from_string, std::string(to_string(s.torsion)));
-  top.get("self_weight", s.self_weight);
-  Reader solver = top.child("solver");
-  get_enum(solver, "formulation", s.solver.formulation, formulation_from_string,
-           std::string(to_string(s.solver.formulation)));
-  solver.get("nodes", s.solver.nodes);
-  solver.get("steps_per_segment", s.solver.steps_per_segment);
-  solver.get("tolerance", s.solver.tolerance);
-  solver.get("max_iterations", s.solver.max_iterations);
-  get_enum(solver, "jacobian", s.solver.jacobian, jacobian_from, jacobian_name(s.solver.jacobian));
-  solver.finish();
-  Reader view = top.child("view");
-  view.get("color", s.view.color);
-  view.get("camera", s.view.camera);
-  view.get("thickness_scale", s.view.thickness_scale);
-  view.get("show_ghost", s.view.show_ghost);
-  view.get("show_knee", s.view.show_knee);
-  view.get("presentation", s.view.presentation);
-  view.finish();
-  Reader sweep = top.child("sweep");
-  sweep.get("step_deg", s.sweep.step_deg);
-  sweep.finish();
-  Reader review = top.child("review");
-  review.get("theta_min_deg", s.review.theta_min_deg);
-  review.get("theta_max_deg", s.review.theta_max_deg);
-  review.get("theta_step_deg", s.review.theta_step_deg);
-  review.get("safety_target", s.review.safety_target);
-  review.get("sensor_resolution_mm", s.review.sensor_resolution_mm);
-  review.finish();
-  top.finish();
+}
+
+// Reads the design's keys of `top` (missing keys keep defaults); the caller finishes top.
+DesignState read_design(Reader& top) {
+  DesignState s;
+  std::map<std::string, Reader> children;
+  auto reader = [&](const std::string& group) -> Reader& {
+    auto it = children.find(group);
+    if (it == children.end()) it = children.emplace(group, top.child(group.c_str())).first;
+    return it->second;
+  };
+  for (const FieldSpec& f : design_fields()) {
+    if (f.json.empty()) continue;
+    const auto dot = f.json.find('.');
+    if (dot == std::string::npos) read_field(f, top, f.json.c_str(), s);
+    else read_field(f, reader(f.json.substr(0, dot)), f.json.c_str() + dot + 1, s);
+  }
+  reader("view").get("presentation", s.view.presentation);
+  read_material(top, s);
+  for (const auto& [group, r] : children) r.finish();
+  return s;
+}
+
+DesignState validated(DesignState s, const std::string& where) {
   try {
     s.validate();
   } catch (const InvalidInput& e) {
-    throw InvalidInput(std::string("session: ") + e.what());
+    throw InvalidInput("session: " + where + e.what());
   }
   return s;
 }
 
-std::string to_json_text(const DesignState& s) { return to_json(s).dump(2) + "\n"; }
+}  // namespace
 
-DesignState from_json_text(const std::string& text) {
+ordered_json to_json(const DesignState& s) { return session_to_json(Session{s, std::nullopt}); }
+
+ordered_json session_to_json(const Session& session) {
+  ordered_json j;
+  j["format"] = kSessionFormat;
+  j["version"] = kSessionVersion;
+  write_design(session.current, j);
+  if (session.pinned) {
+    ordered_json pinned;
+    write_design(*session.pinned, pinned);
+    j["pinned"] = pinned;
+  }
+  return j;
+}
+
+Session session_from_json(const json& j) {
+  Reader top(j, "");
+  std::string format;
+  int version = 0;
+  if (!top.get("format", format)) throw InvalidInput("session: 'format' is missing (expected '" + std::string(kSessionFormat) + "')");
+  if (!top.get("version", version))
+    throw InvalidInput("session: 'version' is missing (this build reads version " + std::to_string(kSessionVersion) + ")");
+  if (format != kSessionFormat)
+    throw InvalidInput("session: 'format' is '" + format + "', expected '" + kSessionFormat + "'");
+  if (version != kSessionVersion)
+    throw InvalidInput("session: 'version' is " + std::to_string(version) + ", this build reads version " +
+                       std::to_string(kSessionVersion));
+  Session session{read_design(top), std::nullopt};
+  if (j.contains("pinned")) {
+    Reader pinned = top.child("pinned");
+    session.pinned = read_design(pinned);
+    pinned.finish();
+  }
+  top.finish();
+  session.current = validated(session.current, "");
+  if (session.pinned) session.pinned = validated(*session.pinned, "pinned design: ");
+  return session;
+}
+
+DesignState from_json(const json& j) { return session_from_json(j).current; }
+
+std::string to_json_text(const DesignState& s) { return to_json(s).dump(2) + "\n"; }
+std::string session_to_json_text(const Session& s) { return session_to_json(s).dump(2) + "\n"; }
+
+DesignState from_json_text(const std::string& text) { return session_from_json_text(text).current; }
+
+Session session_from_json_text(const std::string& text) {
   json j;
   try {
     j = json::parse(text);
@@ -216,7 +232,7 @@ DesignState from_json_text(const std::string& text) {
     throw InvalidInput(std::string("session: not valid JSON (") + e.what() + ")");
   }
   try {
-    return from_json(j);
+    return session_from_json(j);
   } catch (const json::exception& e) {  // a type the key checks missed: still bad input
     throw InvalidInput(std::string("session: malformed (") + e.what() + ")");
   }

@@ -9,6 +9,7 @@
 #include <QProgressBar>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabBar>
 #include <QVBoxLayout>
@@ -74,9 +75,15 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   resize(1280, 800);
   if (options_.use_settings) restore_settings();
   set_state(controls_->state());
+  connect(controls_, &ControlsPanel::input_refused, this, [this](const QString& m) {
+    status_->setText(tr("Refused: %1").arg(m));  // the entry stays framed red, not applied
+  });
+  if (options_.use_settings)  // may restore a session after a crash (main_window_edit.cpp)
+    enable_autosave(QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation));
 }
 
 MainWindow::~MainWindow() {
+  finish_autosave();
   sweeper_->cancel();
   solver_thread_.quit();
   solver_thread_.wait();
@@ -280,8 +287,7 @@ void MainWindow::on_sweep_finished(SweepDataPtr d, const QString& error) {
   }
   sweep_ = d;
   if (motion_loaded()) timeline_->track_changed(d.get());  // X_e(t) from the new sweep
-  plots_->set_figure(state::sweep_figure(*d));
-  plots_->set_marker(state_.theta_deg);
+  show_figure();  // with A's curves when a design is pinned (main_window_edit.cpp)
   if (!d->message.empty()) {
     statusBar()->showMessage(QString::fromStdString(d->message), 8000);
     if (d->cancelled) swept_.reset();  // the next edit sweeps again
@@ -292,8 +298,9 @@ bool MainWindow::idle() const {
   const bool solved = last_result_ && last_result_->id == last_request_ && !worker_->busy();
   const bool drawn = (!last_good_ || !view_->isVisible() || view_->framesRendered() > frames_at_result_) &&
                      (!plots_->isVisible() || plots_->drawn()) && knee_view_drawn();
+  const bool pinned_idle = !pin_sweeper_ || (!pin_sweeper_->running() && !verdict_a_->busy());
   return solved && drawn && !sweeper_->running() && !sweep_timer_->isActive() && !verdict_->busy() &&
-         !space_->busy();
+         !space_->busy() && pinned_idle;
 }
 
 bool MainWindow::wait_until_idle(int timeout_ms) {

@@ -32,6 +32,7 @@ void MainWindow::build_menus() {
   file->addAction(tr("&Open session…"), QKeySequence::Open, this, &MainWindow::open_session_dialog);
   file->addAction(tr("&Save session…"), QKeySequence::Save, this, &MainWindow::save_session_dialog);
   recent_menu_ = file->addMenu(tr("Recent sessions"));
+  add_recent_motions_menu(file);  // main_window_edit.cpp
   file->addSeparator();
   add_motion_actions(file);  // Open motion…, Close motion (main_window_playback.cpp)
   file->addSeparator();
@@ -40,6 +41,7 @@ void MainWindow::build_menus() {
   add_export_animation_action(file);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+  build_edit_menu();  // undo / redo, pin as A (main_window_edit.cpp)
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   auto* group = new QActionGroup(this);
@@ -49,7 +51,9 @@ void MainWindow::build_menus() {
     connect(a, &QAction::triggered, this, [this, name] {
       state::DesignState s = state_;
       s.view.camera = name;
+      const state::DesignState before = state_;
       set_state(s);
+      record_edit(before, state_);
     });
   }
   view->addAction(tr("&Reset view"), QKeySequence(Qt::CTRL | Qt::Key_R), view_, &RingView::reset_view);
@@ -65,15 +69,17 @@ void MainWindow::build_menus() {
 }
 
 bool MainWindow::load_session(const QString& path, QString* error) {
-  const std::optional<state::DesignState> s = read_session(path, error);
+  const std::optional<state::Session> s = read_session_file(path, error);
   if (!s) return false;
-  set_state(*s);
+  set_state(s->current);
+  if (s->pinned) pin(*s->pinned);
+  else unpin_design();
   add_recent(path);
   return true;
 }
 
 bool MainWindow::save_session(const QString& path, QString* error) {
-  if (!write_session(path, state_, error)) return false;
+  if (!write_session(path, state::Session{state_, pinned_}, error)) return false;
   add_recent(path);
   return true;
 }
@@ -184,6 +190,7 @@ void MainWindow::save_settings() {
 
 void MainWindow::closeEvent(QCloseEvent* e) {
   if (options_.use_settings) save_settings();
+  finish_autosave();
   QMainWindow::closeEvent(e);
 }
 

@@ -131,6 +131,7 @@ void MainWindow::on_controls_changed(state::DesignState s) {
   s.omega_rad_s = state_.omega_rad_s;
   s.alpha_rad_s2 = state_.alpha_rad_s2;
   if (playback_->playing() && s.theta_deg != state_.theta_deg) playback_->pause();  // the user took the slider
+  record_edit(state_, s);  // undo step (main_window_edit.cpp)
   on_state_changed(s);
 }
 
@@ -149,6 +150,7 @@ bool MainWindow::open_motion(const QString& path, QString* error) {
   }
   track.name = QFileInfo(path).fileName();
   motion_path_ = QFileInfo(path).absoluteFilePath();
+  add_recent_motion(path);
   playback_->set_track(std::move(track));
   timeline_->track_changed(sweep_.get());
   area_->set_timeline_visible(true);

@@ -41,7 +41,9 @@ void MainWindow::build_review_docks() {
     s.aspect = aspect;
     s.h_mm = h_mm;
     try {
+      const state::DesignState before = state_;
       set_state(s);
+      record_edit(before, state_);  // an undo step (main_window_edit.cpp)
     } catch (const std::exception&) {
       // b > R for a small ring: on_state_changed reports refused states in the status bar.
       on_state_changed(s);

@@ -14,6 +14,12 @@ constexpr std::uintmax_t kMaxSessionBytes = 1 << 20;  // a session is ~1 kB; ref
 }
 
 std::optional<state::DesignState> read_session(const QString& path, QString* error) {
+  std::optional<state::Session> s = read_session_file(path, error);
+  if (!s) return std::nullopt;
+  return s->current;
+}
+
+std::optional<state::Session> read_session_file(const QString& path, QString* error) {
   std::string text;
   try {  // the same guard as the CLI's files: directory, empty, binary, huge (text_file.hpp)
     text = read_text_file(path.toStdString(), "", kMaxSessionBytes);
@@ -22,7 +28,7 @@ std::optional<state::DesignState> read_session(const QString& path, QString* err
     return std::nullopt;
   }
   try {
-    return state::from_json_text(text);
+    return state::session_from_json_text(text);
   } catch (const InvalidInput& e) {
     *error = QObject::tr("%1: %2").arg(path, QString::fromStdString(e.what()));
     return std::nullopt;
@@ -30,12 +36,16 @@ std::optional<state::DesignState> read_session(const QString& path, QString* err
 }
 
 bool write_session(const QString& path, const state::DesignState& s, QString* error) {
+  return write_session(path, state::Session{s, std::nullopt}, error);
+}
+
+bool write_session(const QString& path, const state::Session& s, QString* error) {
   QSaveFile f(path);
   if (!f.open(QIODevice::WriteOnly)) {
     *error = QObject::tr("Cannot write %1: %2").arg(path, f.errorString());
     return false;
   }
-  const std::string text = state::to_json_text(s);
+  const std::string text = state::session_to_json_text(s);
   f.write(text.data(), static_cast<qint64>(text.size()));
   if (!f.commit()) {
     *error = QObject::tr("Cannot write %1: %2").arg(path, f.errorString());

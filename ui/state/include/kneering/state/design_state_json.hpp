@@ -1,6 +1,7 @@
 #pragma once
 // Session files: DesignState as JSON (nlohmann-json), format documented in docs/GUI.md.
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "kneering/state/design_state.hpp"
@@ -18,5 +19,17 @@ DesignState from_json(const nlohmann::json& j);
 
 std::string to_json_text(const DesignState& s);            // pretty-printed, 2 spaces
 DesignState from_json_text(const std::string& text);       // parse errors -> InvalidInput
+
+// A session: the current design and the design pinned as A for comparison
+// (key "pinned": the same keys as the top level, without format and version).
+// Files without "pinned" load as before.
+struct Session {
+  DesignState current;
+  std::optional<DesignState> pinned;
+};
+nlohmann::ordered_json session_to_json(const Session& s);
+Session session_from_json(const nlohmann::json& j);
+std::string session_to_json_text(const Session& s);
+Session session_from_json_text(const std::string& text);
 
 }  // namespace kneering::state

@@ -1,76 +1,82 @@
 #pragma once
-// The controls: flexion (slider, spin box, play), material, section, knee,
-// view and solver settings. The one place that maps widgets to DesignState:
-// state() reads every widget, set_state() writes every widget, and every
-// edit emits state_changed() with the whole new state.
+// The controls: one editor per row of the design field table
+// (state/design_fields.hpp), grouped as the table groups them, plus the play
+// button and the view reset. The panel holds the DesignState it shows; an
+// edit is checked against the table's range (refused entries are framed red
+// and reported by input_refused(), never applied) and emits state_changed()
+// with the whole new state.
 #include <QWidget>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
 
+#include "kneering/state/design_fields.hpp"
 #include "kneering/state/design_state.hpp"
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QSlider;
-class QSpinBox;
-class QTimer;
 class QToolButton;
-class QPushButton;
 
 namespace kneering::widgets {
+
+class FieldSpinBox;
 
 class ControlsPanel : public QWidget {
   Q_OBJECT
  public:
   explicit ControlsPanel(QWidget* parent = nullptr);
-  state::DesignState state() const;
+  ~ControlsPanel() override;
+  state::DesignState state() const { return state_; }
   // Shows s (validated: throws InvalidInput) without emitting state_changed.
   void set_state(const state::DesignState& s);
   void set_theta_deg(double deg);  // as if the user moved the slider
   void set_playing(bool on);  // shows the play button's state (no signal)
   bool playing() const;
+  // Nonzero while a slider is dragged, one number per drag (undo merges a drag's edits).
+  int drag_serial() const { return dragging_ ? drag_serial_ : 0; }
 
-  // For tests: the editors.
-  QDoubleSpinBox* theta_box() const { return theta_; }
-  QSlider* theta_slider() const { return theta_slider_; }
-  QComboBox* material_box() const { return material_; }
-  QDoubleSpinBox* aspect_box() const { return aspect_; }
-  QComboBox* knee_box() const { return knee_; }
-  QDoubleSpinBox* h_box() const { return h_; }
-  QDoubleSpinBox* R_box() const { return R_; }
-  // Material strengths (MPa) and the design review's settings.
-  QDoubleSpinBox* yield_box() const { return yield_; }
-  QDoubleSpinBox* ultimate_box() const { return ultimate_; }
-  QDoubleSpinBox* endurance_box() const { return endurance_; }
-  QDoubleSpinBox* review_max_box() const { return review_max_; }
+  // The editor of a table field (FieldSpec::id): a FieldSpinBox, QComboBox,
+  // QCheckBox; slider() the slider of a SliderSpin field.
+  QWidget* editor(const std::string& id) const;
+  FieldSpinBox* number_box(const std::string& id) const;
+  QSlider* slider(const std::string& id) const;
+  // For tests: the editors by name.
+  QDoubleSpinBox* theta_box() const;
+  QSlider* theta_slider() const { return slider("theta"); }
+  QComboBox* material_box() const;
+  QDoubleSpinBox* aspect_box() const;
+  QComboBox* knee_box() const;
+  QDoubleSpinBox* h_box() const;
+  QDoubleSpinBox* R_box() const;
+  QDoubleSpinBox* yield_box() const;
+  QDoubleSpinBox* ultimate_box() const;
+  QDoubleSpinBox* endurance_box() const;
+  QDoubleSpinBox* review_max_box() const;
 
  signals:
   void state_changed(const kneering::state::DesignState& s);
+  void input_refused(const QString& message);  // an entry not applied, with its range
   void reset_view_requested();
   void play_toggled(bool on);  // the play button was clicked
 
  private:
-  QWidget* flexion_group();
-  QWidget* material_group();
-  QWidget* section_group();
-  QWidget* knee_group();
-  QWidget* view_group();
-  QWidget* solver_group();
-  QWidget* review_group();
-  void show_strengths(const Material& m);
-  void changed();
-  void show_material_values();
-  void sync_b_from_aspect();
+  struct Binding;
+  QWidget* build_editor(const state::FieldSpec& f);
+  QWidget* number_editor(Binding& b);
+  void commit(const state::FieldSpec& f, double v);
+  void commit_text(const state::FieldSpec& f, const std::string& v);
+  void apply(const state::FieldSpec& f, const state::DesignState& next, double shown_value);
+  void refresh();  // every editor shows state_
 
-  bool updating_ = false;
-  state::CustomMaterial custom_memory_;  // kept while a standard material is shown
-  QDoubleSpinBox *theta_, *E_, *nu_, *density_, *aspect_, *b_, *h_, *R_, *thickness_, *sweep_step_;
-  QSlider *theta_slider_, *aspect_slider_;
-  QToolButton* play_;
-  QComboBox *material_, *knee_, *offsets_, *torsion_, *color_, *camera_, *formulation_, *jacobian_;
-  QCheckBox *self_weight_, *ghost_, *show_knee_;
-  QSpinBox *nodes_, *steps_, *tolerance_exp_, *max_iter_;
-  QDoubleSpinBox *yield_, *ultimate_, *endurance_;  // MPa (MODEL.md §8)
-  QDoubleSpinBox *review_min_, *review_max_, *review_step_, *target_, *resolution_;
+  state::DesignState state_;
+  std::vector<std::unique_ptr<Binding>> bindings_;
+  std::map<std::string, Binding*> by_id_;
+  QToolButton* play_ = nullptr;
+  bool dragging_ = false;
+  int drag_serial_ = 0;
 };
 
 }  // namespace kneering::widgets

@@ -6,6 +6,7 @@
 #include <QImage>
 #include <QMainWindow>
 #include <QThread>
+#include <functional>
 #include <optional>
 
 #include "kneering/state/design_state.hpp"
@@ -20,6 +21,7 @@ class QProgressBar;
 class QTabBar;
 class QToolButton;
 class QTimer;
+class QUndoStack;
 
 namespace kneering::widgets {
 
@@ -36,7 +38,7 @@ class RingView;
 class PlotsView;
 
 struct MainWindowOptions {
-  bool use_settings = true;  // restore and save QSettings (window layout, last session, recent files)
+  bool use_settings = true;  // restore and save QSettings (window layout, last session, recent files); autosave
 };
 
 class MainWindow : public QMainWindow {
@@ -100,6 +102,24 @@ class MainWindow : public QMainWindow {
   bool start_animation_export(const QString& path, QString* error, const QStringList& extra = {});
   AnimationExport* animation_export() const { return export_; }
 
+  // Undo / redo of design edits, compare mode and autosave
+  // (main_window_edit.cpp, docs/GUI.md §Undo, §Compare, §Autosave).
+  QUndoStack* undo_stack() const { return undo_; }
+  void pin_design();  // "Pin as A": its curves dashed in the plots, its verdict beside
+  void unpin_design();
+  const std::optional<state::DesignState>& pinned() const { return pinned_; }
+  VerdictPanel* pinned_verdict() const { return verdict_a_; }
+  state::SweepData const* pinned_sweep() const { return pinned_sweep_.get(); }
+  // Autosave into dir: the session every minute and at exit; if the last run
+  // in dir did not exit cleanly, ask(saved_at) (null: a question box) whether
+  // to restore it. The window does this itself with the application data
+  // folder when use_settings is set.
+  using AskRestore = std::function<bool(const QString& saved_at)>;
+  void enable_autosave(const QString& dir, AskRestore ask = {});
+  bool autosave(QString* error = nullptr);  // writes the session to autosave_path()
+  QString autosave_path() const;            // empty when autosave is off
+  bool restored_autosave() const { return restored_autosave_; }
+
  signals:
   void result_shown(kneering::widgets::SolveResultPtr result);
 
@@ -110,6 +130,15 @@ class MainWindow : public QMainWindow {
   void build_docks();
   void build_menus();
   void build_status_bar();
+  void build_edit_menu();
+  void pin(const state::DesignState& s);
+  void add_recent_motions_menu(QMenu* file);
+  void record_edit(const state::DesignState& before, const state::DesignState& after);
+  void apply_history(const state::DesignState& s);
+  void show_figure();  // the sweep's figure, with A's curves when pinned
+  void on_pinned_sweep(SweepDataPtr d, const QString& error);
+  void finish_autosave();  // at a clean exit: saved, and marked clean
+  void add_recent_motion(const QString& path);
   void build_review_docks();
   void build_central();
   void add_motion_actions(QMenu* file);
@@ -180,6 +209,18 @@ class MainWindow : public QMainWindow {
   QString motion_path_;  // the loaded motion file
   QFont font_before_presentation_;
   long frames_skipped_ = 0, knee_frames_at_result_ = 0;
+  QUndoStack* undo_ = nullptr;
+  std::optional<state::DesignState> pinned_;
+  SweepDataPtr pinned_sweep_;
+  SweepRunner* pin_sweeper_ = nullptr;
+  VerdictPanel* verdict_a_ = nullptr;
+  QDockWidget* verdict_a_dock_ = nullptr;
+  QAction* unpin_action_ = nullptr;
+  QTimer* autosave_timer_ = nullptr;
+  QString autosave_dir_;
+  bool restored_autosave_ = false, autosave_finished_ = false;
+  QMenu* recent_motions_menu_ = nullptr;
+  QStringList recent_motions_;
 };
 
 }  // namespace kneering::widgets

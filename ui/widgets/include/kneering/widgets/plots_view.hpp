@@ -22,6 +22,7 @@ class PlotsView : public VtkGlWidget {
   // Which panels of the figure to draw (indices; empty = all).
   void set_visible_panels(std::vector<int> panels);
   bool has_figure() const { return fig_.has_value(); }
+  const std::optional<FigureData>& figure() const { return fig_; }  // the figure drawn
   // A grid that reads (issue 11): 1-3 panels side by side; more in as many
   // columns of at least width_px as the width holds (at most 4), and a
   // minimum height of rows x height_px, for a QScrollArea around the view.
