@@ -101,6 +101,11 @@ TEST_F(WindowTest, TheWheelWithoutFocusChangesNothingAndScrollsTheDock) {
 
 TEST_F(WindowTest, ABadEntryIsRefusedFramedAndNamedNotApplied) {
   widgets::ControlsPanel* c = window->controls();
+  for (const state::FieldSpec& f : state::design_fields()) {  // compact tooltips from the table
+    const QString tip = c->editor(f.id)->toolTip();
+    EXPECT_FALSE(tip.isEmpty()) << f.id;
+    for (const QString& line : tip.split('\n')) EXPECT_LE(line.size(), 60) << f.id << ": " << line.toStdString();
+  }
   const state::DesignState before = window->state();
   struct Case {
     const char* id;

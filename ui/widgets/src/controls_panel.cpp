@@ -31,6 +31,16 @@ constexpr int kExponentMin = 2, kExponentMax = 15;  // tolerance 1e-2 .. 1e-15
 QString str(const std::string& s) { return QString::fromStdString(s); }
 double tolerance_of(int n) { return std::stod("1e-" + std::to_string(n)); }  // the literal's double
 int exponent_of(double tolerance) { return static_cast<int>(std::lround(-std::log10(tolerance))); }
+// A tooltip in lines of at most kTipChars characters (Qt does not wrap plain text).
+constexpr int kTipChars = 60;
+QString tip(const std::string& text) {
+  QStringList lines{QString()};
+  for (const QString& word : str(text).split(' ', Qt::SkipEmptyParts)) {
+    if (!lines.back().isEmpty() && lines.back().size() + 1 + word.size() > kTipChars) lines << QString();
+    lines.back() += (lines.back().isEmpty() ? "" : " ") + word;
+  }
+  return lines.join('\n');
+}
 }  // namespace
 
 // One table row and its editors.
@@ -107,14 +117,14 @@ QWidget* ControlsPanel::build_editor(const FieldSpec& f) {
   if (f.widget == FieldWidget::Combo) {
     b->combo = new QComboBox;
     for (const state::FieldChoice& c : f.choices) b->combo->addItem(str(c.label), str(c.value));
-    b->combo->setToolTip(str(f.tooltip));
+    b->combo->setToolTip(tip(f.tooltip));
     guard_wheel(b->combo);
     connect(b->combo, &QComboBox::currentIndexChanged, this,
             [this, &f, c = b->combo] { commit_text(f, c->currentData().toString().toStdString()); });
     row = b->combo;
   } else if (f.widget == FieldWidget::Check) {
     b->check = new QCheckBox(str(f.label));
-    b->check->setToolTip(str(f.tooltip));
+    b->check->setToolTip(tip(f.tooltip));
     connect(b->check, &QCheckBox::toggled, this, [this, &f](bool on) { commit(f, on ? 1.0 : 0.0); });
     row = b->check;
   } else {
@@ -134,7 +144,7 @@ QWidget* ControlsPanel::build_editor(const FieldSpec& f) {
       play_ = new QToolButton;
       play_->setCheckable(true);
       play_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
-      play_->setToolTip(tr("Play the flexion cycle 0 → 120 → 0° or the loaded motion (Space)"));
+      play_->setToolTip(tr("Play 0 → 120 → 0° or the loaded motion (Space)"));
       connect(play_, &QToolButton::toggled, this, &ControlsPanel::play_toggled);
       h->addWidget(play_);
     }
@@ -152,7 +162,7 @@ QWidget* ControlsPanel::number_editor(Binding& b) {
   spin->setDecimals(f.kind == FieldKind::Number && !exponent ? f.decimals : 0);
   spin->setSingleStep(exponent ? 1.0 : f.step);
   spin->setSuffix(str(f.suffix));
-  spin->setToolTip(str(f.tooltip));
+  spin->setToolTip(tip(f.tooltip));
   if (exponent) {
     spin->setPrefix(QStringLiteral("1e-"));
     spin->setRange(kExponentMin, kExponentMax);
@@ -172,7 +182,7 @@ QWidget* ControlsPanel::number_editor(Binding& b) {
   b.slider_scale = 1.0 / f.step;
   const auto [lo, hi] = f.range(state_);
   b.slider->setRange(static_cast<int>(std::lround(lo * b.slider_scale)), static_cast<int>(std::lround(hi * b.slider_scale)));
-  b.slider->setToolTip(str(f.tooltip));
+  b.slider->setToolTip(tip(f.tooltip));
   guard_wheel(b.slider);
   connect(b.slider, &QSlider::sliderPressed, this, [this] {
     dragging_ = true;

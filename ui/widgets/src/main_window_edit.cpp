@@ -164,7 +164,7 @@ void MainWindow::show_figure() {
   FigureData f = state::sweep_figure(*sweep_);
   if (pinned_ && pinned_sweep_) {
     f = state::overlay_pinned(std::move(f), state::sweep_figure(*pinned_sweep_));
-    f.title += ", dashed “A:” the pinned design";
+    f.title = "Current design and the pinned design A (dashed, “A:”)";
   }
   plots_->set_figure(f);
   plots_->set_marker(state_.theta_deg);
