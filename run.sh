@@ -5,13 +5,18 @@
 #   ./run.sh test   same setup, then the whole test suite (release + ASan/UBSan core
 #                   + a few seconds of each fuzzer)
 #   ./run.sh fuzz [S]  build the libFuzzer harnesses (clang) in build/fuzz, run each S s (default 60)
+#   ./run.sh format    apply clang-format (the test run checks it)
+#   ./run.sh tidy      clang-tidy on every translation unit (the test run: core/ and ui/state)
 set -euo pipefail
 cd "$(dirname "$0")"
 mode="${1:-run}"
-case "$mode" in run|test|fuzz) ;; *) echo "usage: ./run.sh [test | fuzz [SECONDS]]" >&2; exit 2 ;; esac
+case "$mode" in run|test|fuzz|format|tidy) ;; *) echo "usage: ./run.sh [test | fuzz [SECONDS] | format | tidy]" >&2; exit 2 ;; esac
 
 ./scripts/install-deps.sh
 jobs="$(nproc)"
+if [ "$mode" = format ]; then
+  exec ./scripts/check-format.sh --fix
+fi
 
 build() {  # build PRESET
   [ -f "build/$1/CMakeCache.txt" ] || cmake --preset "$1" >/dev/null
@@ -33,7 +38,13 @@ fi
 build release
 bin=build/release/app
 
+if [ "$mode" = tidy ]; then
+  exec ./scripts/run-tidy.sh all
+fi
+
 if [ "$mode" = test ]; then
+  ./scripts/check-format.sh
+  ./scripts/run-tidy.sh
   ctest --preset release -j "$jobs"
   build asan
   ctest --preset asan -j "$jobs"

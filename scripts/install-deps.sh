@@ -12,7 +12,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev
   xvfb xauth
-  clang dpkg-dev
+  clang clang-format clang-tidy dpkg-dev
   libcairo2-dev poppler-utils librsvg2-bin
   ffmpeg fonts-dejavu-core
 )
