@@ -48,6 +48,11 @@ if(KNEERING_BUILD_APPS)
     ViewsContext2D InteractionStyle InteractionWidgets IOImage ImagingCore IOOggTheora)
   find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 endif()
+# The Python module (python/, docs/PYTHON.md): ON when pybind11 and the
+# system's Python 3 (with NumPy) are found; it needs the CLI library.
+if(KNEERING_BUILD_APPS)
+  include(KneeringPython)
+endif()
 if(KNEERING_BUILD_APPS AND KNEERING_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL Concurrent Test)
 endif()
@@ -63,6 +68,9 @@ add_subdirectory(core)
 if(KNEERING_BUILD_APPS)
   add_subdirectory(ui)
   add_subdirectory(app)
+endif()
+if(KNEERING_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(KNEERING_BUILD_TESTS)
   add_subdirectory(tests)
@@ -80,4 +88,4 @@ endif()
 
 message(STATUS "kneering ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, apps ${KNEERING_BUILD_APPS}, "
                "GUI ${KNEERING_BUILD_GUI}, tests ${KNEERING_BUILD_TESTS}, bench ${KNEERING_BUILD_BENCH}, "
-               "sanitize ${KNEERING_SANITIZE}")
+               "sanitize ${KNEERING_SANITIZE}, python ${KNEERING_BUILD_PYTHON}")

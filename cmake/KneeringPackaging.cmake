@@ -29,4 +29,9 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # the derived list: the Qt platform plugin (xcb) the window is loaded with at
 # run time, and the DejaVu font the knee view's labels use.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, fonts-dejavu-core")
+# The Python module (python/) is built for the system's python3 (one minor version) and needs NumPy.
+if(KNEERING_BUILD_PYTHON)
+  math(EXPR _kneering_py_next "${Python3_VERSION_MINOR} + 1")
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", python3 (>= 3.${Python3_VERSION_MINOR}), python3 (<< 3.${_kneering_py_next}), python3-numpy")
+endif()
 include(CPack)

@@ -15,6 +15,8 @@ PACKAGES=(
   clang dpkg-dev
   libcairo2-dev poppler-utils librsvg2-bin
   ffmpeg fonts-dejavu-core
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  python3-pandas jupyter-nbconvert python3-ipykernel python3-matplotlib
 )
 
 missing=()

@@ -23,6 +23,7 @@ set(CLI_LIGHT_SOURCES
   explore_table.cpp
   explore_maps.cpp
   cmd_assess.cpp
+  cli_run.cpp
 )
 # Compiled into each executable with KNEERING_CLI_DRAW = 0 or 1.
 set(CLI_DUAL_SOURCES
@@ -60,6 +61,19 @@ set_target_properties(kneering-cli-draw PROPERTIES ENABLE_EXPORTS ON)
 kneering_warnings(kneering-cli-draw)
 # kneering-cli finds it beside itself; tests and the GUI depend on both.
 add_dependencies(kneering-cli kneering-cli-draw)
+
+# The Python module (python/) runs the command line in-process: the commands
+# that never draw and the dual ones as kneering-cli has them, without main()
+# (cli_run.hpp), position-independent for the shared module.
+if(KNEERING_BUILD_PYTHON)
+  set(CLI_INPROCESS_SOURCES ${CLI_DUAL_SOURCES})
+  add_library(kneering_cli_inprocess STATIC ${CLI_INPROCESS_SOURCES})
+  target_compile_definitions(kneering_cli_inprocess PRIVATE KNEERING_VERSION="${PROJECT_VERSION}" KNEERING_CLI_DRAW=0
+                                                            KNEERING_CLI_LIBRARY)
+  target_link_libraries(kneering_cli_inprocess PUBLIC kneering_cli_light)
+  set_target_properties(kneering_cli_inprocess kneering_cli_light PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  kneering_warnings(kneering_cli_inprocess)
+endif()
 
 # Installed: the command in bin/, the drawing executable where draw_routing.cpp
 # looks for it (../libexec/kneering/ relative to bin/).

@@ -84,6 +84,17 @@ std::optional<double> to_finite_number(const std::string& text) {
 
 std::vector<double> parse_range_deg(const std::string& text, const std::string& flag, double lo,
                                     double hi) {
+  if (text.find(',') != std::string::npos) {  // a,b,c: each item one value or a range, in that order
+    std::vector<double> out;
+    size_t from = 0;
+    for (size_t end = 0; end != std::string::npos; from = end + 1) {
+      end = text.find(',', from);
+      for (double x : parse_range_deg(text.substr(from, end == std::string::npos ? end : end - from), flag, lo, hi))
+        out.push_back(x);
+      if (out.size() > 1000000) throw InvalidInput(flag + " '" + text.substr(0, 40) + "...' has more than 1e6 points");
+    }
+    return out;
+  }
   std::vector<std::string> parts;
   size_t start = 0;
   for (size_t pos; (pos = text.find(':', start)) != std::string::npos; start = pos + 1)

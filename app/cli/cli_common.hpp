@@ -54,7 +54,8 @@ auto with_flag(const std::string& flag, F parse) {
 // The whole of text as a finite number, or nullopt (empty, trailing characters, nan, inf).
 std::optional<double> to_finite_number(const std::string& text);
 
-// Parses "A:B:STEP" (B included when on the grid) or a single number, in deg,
+// Parses "A:B:STEP" (B included when on the grid) or a single number, or a
+// comma-separated list of them ("0,15,30:90:30"), in deg,
 // each value within [lo, hi]. Throws InvalidInput naming the flag and value.
 std::vector<double> parse_range_deg(const std::string& text, const std::string& flag,
                                     double lo = 0.0, double hi = 150.0);

@@ -11,6 +11,7 @@
 
 #include "assess_table.hpp"
 #include "cli_common.hpp"
+#include "cli_run.hpp"
 #include "draw_routing.hpp"
 #include "explore_maps.hpp"
 #include "explore_table.hpp"
@@ -135,7 +136,7 @@ int run_explore(const ExploreArgs& a) {
   auto last = t0;
   bool printed = false;
   const ExploreResult r = explore_design_space(grid, o, [&](int done, int total) {
-    if (g_interrupted) return false;
+    if (g_interrupted || interrupt_requested()) return false;
     const auto now = std::chrono::steady_clock::now();
     const double elapsed = std::chrono::duration<double>(now - t0).count();
     if (elapsed > 1.0 && (std::chrono::duration<double>(now - last).count() > 0.5 || done == total)) {
@@ -149,7 +150,7 @@ int run_explore(const ExploreArgs& a) {
   });
   std::signal(SIGINT, previous);
   if (printed) std::cerr << "\n";
-  if (r.cancelled || g_interrupted) {
+  if (r.cancelled || g_interrupted || interrupt_requested()) {
     std::cerr << "kneering-cli: explore interrupted; nothing written\n";
     return kExitInterrupted;
   }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "cli_run.hpp"
 #include "draw_routing.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
@@ -127,7 +128,8 @@ int run_gait_command(const GaitArgs& a) {
   GaitOptions go;
   go.lowpass_hz = a.lowpass_hz;
   go.shank_inertia = a.shank_inertia;
-  const GaitResult g = run_gait(m, model, go);
+  // Stops (Cancelled) when an in-process caller asks (Python's Ctrl-C, cli_run.hpp).
+  const GaitResult g = run_gait(m, model, go, [](int, int) { return !interrupt_requested(); });
   const Table t = gait_table(g, m, d, ro.out_of_range == OutOfRange::Flag);
   std::ostringstream out;
   write_table(t, a.format, out);

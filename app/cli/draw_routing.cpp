@@ -19,6 +19,7 @@ constexpr DrawCommandInfo kDrawCommands[] = {
     {"animate", "One frame per sample of theta: numbered PNGs or an Ogg/Theora video"},
 };
 
+bool g_in_process = false;
 int g_argc = 0;
 char** g_argv = nullptr;
 
@@ -48,7 +49,11 @@ void remember_arguments(int argc, char** argv) {
   g_argv = argv;
 }
 
+InProcess::InProcess() { g_in_process = true; }
+InProcess::~InProcess() { g_in_process = false; }
+
 void delegate_to_draw_executable() {
+  if (g_in_process) throw NeedsDrawExecutable{};
   const std::string exe = draw_executable().string();
   std::vector<char*> args;
   args.push_back(const_cast<char*>(exe.c_str()));

@@ -24,6 +24,18 @@ void remember_arguments(int argc, char** argv);
 // never returns (prints the reason and exits 1 if it cannot be started).
 // Looked up as $KNEERING_CLI_DRAW, then beside this executable (build tree),
 // then ../libexec/kneering/ (an install). Call it before any output.
+// In-process (an InProcess alive, the Python module): throws
+// NeedsDrawExecutable instead, and the caller runs kneering-cli-draw.
 [[noreturn]] void delegate_to_draw_executable();
+
+struct NeedsDrawExecutable {};  // not a std::exception: no command catches it
+// While one lives, delegate_to_draw_executable() throws NeedsDrawExecutable.
+class InProcess {
+ public:
+  InProcess();
+  ~InProcess();
+  InProcess(const InProcess&) = delete;
+  InProcess& operator=(const InProcess&) = delete;
+};
 
 }  // namespace kneering::cli

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "cli_run.hpp"
 #include "draw_routing.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/studies/study.hpp"
@@ -54,11 +55,8 @@ std::vector<Command> register_commands(CLI::App& app) {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
-  remember_arguments(argc, argv);
-#if !KNEERING_CLI_DRAW
-  if (argc > 1 && is_draw_command(argv[1])) delegate_to_draw_executable();
-#endif
+// The whole command line (cli_run.hpp); main() below, or the Python module in-process.
+int kneering::cli::run_cli(int argc, char** argv) {
   CLI::App app{"kneering-cli: bio-joint knee model and compliant ring sensor (docs/CLI.md)", "kneering-cli"};
   app.set_version_flag("--version", std::string("kneering ") + KNEERING_VERSION);
   app.require_subcommand(1, 1);
@@ -86,6 +84,8 @@ int main(int argc, char** argv) {
   try {
     for (const Command& c : commands)
       if (c.app->parsed()) return c.run();
+  } catch (const NeedsDrawExecutable&) {
+    throw;  // in-process (run_cli_captured): the caller runs kneering-cli-draw
   } catch (const kneering::InvalidInput& e) {
     std::cerr << "kneering-cli: error: " << e.what() << "\n";
     return kExitBadInput;
@@ -98,3 +98,13 @@ int main(int argc, char** argv) {
   }
   return kExitFailure;
 }
+
+#ifndef KNEERING_CLI_LIBRARY  // the Python module's copy has no main()
+int main(int argc, char** argv) {
+  remember_arguments(argc, argv);
+#if !KNEERING_CLI_DRAW
+  if (argc > 1 && is_draw_command(argv[1])) delegate_to_draw_executable();
+#endif
+  return run_cli(argc, argv);
+}
+#endif

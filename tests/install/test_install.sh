@@ -35,4 +35,12 @@ env -i PATH=/usr/bin:/bin "$root/bin/kneering" --headless --theta-deg 60 --size 
 rod_out="$(env -i PATH=/usr/bin:/bin "$root/bin/kneering-cli" rod \
     --problem "$root/share/doc/kneering/examples/problems/circle_end_moment.json")"
 echo "$rod_out" | grep -q '"converged": true' || fail "the installed example problem did not solve"
+# The Python module, when built: importable from the installed dist-packages, it
+# solves and finds the installed drawing executable (explore's maps).
+pydir="$(ls -d "$root"/lib/python3*/dist-packages 2>/dev/null | head -1 || true)"
+if [ -n "$pydir" ] && [ -d "$pydir/kneering" ]; then
+  py_out="$(env -i PATH=/usr/bin:/bin PYTHONPATH="$pydir" /usr/bin/python3 -c \
+    'import kneering; from kneering import _commands as c; r = kneering.ring(theta_deg=30); print(r.n_rows, c._draw_executable())')"
+  [ "$py_out" = "1 $root/libexec/kneering/kneering-cli-draw" ] || fail "the installed Python module printed '$py_out'"
+fi
 echo "test_install: ok ($root)"

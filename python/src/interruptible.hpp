@@ -1,0 +1,39 @@
+#pragma once
+// Runs work on a worker thread with the GIL released; the calling thread
+// waits in short slices and checks Python's signals, so that Ctrl-C (in a
+// notebook: interrupt the kernel) stops a long command within a second:
+// on KeyboardInterrupt it sets the commands' interrupt flag (cli_run.hpp),
+// waits for the worker to stop, and re-raises.
+#include <pybind11/pybind11.h>
+
+#include <chrono>
+#include <future>
+
+#include "cli_run.hpp"
+
+namespace kneering::python {
+
+template <class F>
+auto run_interruptible(F work) {
+  namespace py = pybind11;
+  auto done = std::async(std::launch::async, std::move(work));
+  bool interrupted = false;
+  for (;;) {
+    {
+      const py::gil_scoped_release nogil;
+      if (done.wait_for(std::chrono::milliseconds(50)) == std::future_status::ready) break;
+    }
+    if (!interrupted && PyErr_CheckSignals() != 0) interrupted = true;  // the error stays set
+    if (interrupted) cli::interrupt_requested() = true;
+  }
+  if (interrupted) {
+    try {
+      done.get();  // what the worker threw is dropped: the interrupt wins
+    } catch (...) {
+    }
+    throw py::error_already_set();
+  }
+  return done.get();
+}
+
+}  // namespace kneering::python

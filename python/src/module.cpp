@@ -1,0 +1,17 @@
+// _kneering: the compiled half of the Python package kneering (docs/PYTHON.md).
+#include <pybind11/pybind11.h>
+
+namespace py = pybind11;
+
+namespace kneering::python {
+void bind_run_command(py::module_& m);
+void bind_describe_commands(py::module_& m);
+void bind_ring_objects(py::module_& m);
+}  // namespace kneering::python
+
+PYBIND11_MODULE(_kneering, m) {
+  m.doc() = "kneering's compiled core: commands in-process, their options, ring and motion objects";
+  kneering::python::bind_run_command(m);
+  kneering::python::bind_describe_commands(m);
+  kneering::python::bind_ring_objects(m);
+}

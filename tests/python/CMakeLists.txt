@@ -1,0 +1,28 @@
+# pytest of the Python module (docs/PYTHON.md), one ctest per file, run with
+# the interpreter the module was built for, importing the build tree's package.
+# The functions are compared with the kneering-cli executable itself.
+set(KNEERING_PYTEST_ENV
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+  "KNEERING_CLI=$<TARGET_FILE:kneering-cli>"
+  "KNEERING_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  "PYTHONDONTWRITEBYTECODE=1")
+foreach(t test_functions_equal_cli test_errors test_threads_and_interrupt test_objects)
+  add_test(NAME python_${t}
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py)
+  set_tests_properties(python_${t} PROPERTIES LABELS python ENVIRONMENT "${KNEERING_PYTEST_ENV}" TIMEOUT 600)
+endforeach()
+
+# The example notebook executes (jupyter nbconvert --execute): Debian's
+# jupyter-nbconvert, python3-ipykernel, python3-matplotlib.
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import nbconvert, ipykernel, matplotlib"
+                RESULT_VARIABLE KNEERING_NOTEBOOK_DEPS OUTPUT_QUIET ERROR_QUIET)
+if(KNEERING_NOTEBOOK_DEPS EQUAL 0)
+  add_test(NAME python_notebook
+           COMMAND ${Python3_EXECUTABLE} -m jupyter nbconvert --to notebook --execute
+                   --ExecutePreprocessor.timeout=600 --output-dir ${CMAKE_CURRENT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR}/examples/notebooks/assess_two_designs.ipynb)
+  set_tests_properties(python_notebook PROPERTIES LABELS python TIMEOUT 900
+                       ENVIRONMENT "${KNEERING_PYTEST_ENV};MPLBACKEND=Agg;KNEERING_NOTEBOOK_OUT=${CMAKE_CURRENT_BINARY_DIR}")
+else()
+  message(STATUS "python_notebook test: needs jupyter-nbconvert, python3-ipykernel, python3-matplotlib")
+endif()
