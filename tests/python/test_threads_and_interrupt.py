@@ -63,10 +63,11 @@ def interrupt_after(seconds):
 def test_ctrl_c_stops_a_long_explore():
     timer, sent = interrupt_after(1.0)
     with pytest.raises(KeyboardInterrupt):
-        # About 4 x 100 x 130 designs: minutes of work on this machine.
-        kneering.explore(aspect="1:100:1", h_mm="0.2:1.5:0.01", jobs=2)
+        # 4 x 40 x 27 designs at 0.5 deg steps: minutes of work on this machine.
+        kneering.explore(aspect="1:40:1", h_mm="0.2:1.5:0.05", theta_deg="0:120:0.5", jobs=2)
     stopped = time.monotonic()
     timer.join()
+    print(f"explore stopped {stopped - sent['t']:.3f} s after SIGINT")
     assert stopped - sent["t"] < STOP_BOUND_S
     # Nothing is left set: the next call runs.
     assert kneering.ring(theta_deg=10).n_rows == 1
@@ -81,5 +82,6 @@ def test_ctrl_c_stops_a_long_gait():
             kneering.gait(motion=motion, flexion_sign=-1)
     stopped = time.monotonic()
     timer.join()
+    print(f"gait stopped {stopped - sent['t']:.3f} s after SIGINT")
     assert stopped - sent["t"] < STOP_BOUND_S
     assert stopped - start < 120
