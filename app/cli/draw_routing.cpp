@@ -21,6 +21,7 @@ constexpr DrawCommandInfo kDrawCommands[] = {
     {"export", "The ring's geometry: undeformed STL, deformed VTP with stress fields, PVD series"},
 };
 
+bool g_in_process = false;
 int g_argc = 0;
 char** g_argv = nullptr;
 
@@ -50,7 +51,11 @@ void remember_arguments(int argc, char** argv) {
   g_argv = argv;
 }
 
+InProcess::InProcess() { g_in_process = true; }
+InProcess::~InProcess() { g_in_process = false; }
+
 void delegate_to_draw_executable() {
+  if (g_in_process) throw NeedsDrawExecutable{};
   const std::string exe = draw_executable().string();
   std::vector<char*> args;
   args.push_back(const_cast<char*>(exe.c_str()));
