@@ -5,6 +5,7 @@
 //   bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -55,6 +56,35 @@ void BM_FigureSet(benchmark::State& state) {
   run(state, "figures --out " + out_dir() + "/figures");
 }
 BENCHMARK(BM_FigureSet)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// The default animation (121 frames, 0 -> 120 -> 0 deg, --view both,
+// 1280x720) against one `render` of the same view at the same size, timed
+// back to back in each iteration: counters render_s, animate_s and their
+// ratio (issue 16: at most 8). PNG frames (arg 0) or the Ogg/Theora video (1).
+void BM_AnimateOverRender(benchmark::State& state) {
+  const bool video = state.range(0) == 1;
+  const std::string dir = out_dir();
+  const std::string render = std::string(KNEERING_CLI) + " render --view both --size 1280x720 --theta-deg 0 --out " +
+                             dir + "/frame.png 2>/dev/null";
+  const std::string animate = std::string(KNEERING_CLI) + " animate --out " + dir +
+                              (video ? "/cycle.ogv" : "/cycle") + " 2>/dev/null";
+  auto wall = [](const std::string& cmd) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const int rc = std::system(cmd.c_str());
+    return rc == 0 ? std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() : -1.0;
+  };
+  double r = 0, a = 0;
+  for (auto _ : state) {
+    std::filesystem::remove_all(dir + (video ? "/cycle.ogv" : "/cycle"));
+    const double tr = wall(render), ta = wall(animate);
+    if (tr < 0 || ta < 0) state.SkipWithError("kneering-cli failed");
+    r += tr, a += ta;
+  }
+  state.counters["render_s"] = r / static_cast<double>(state.iterations());
+  state.counters["animate_s"] = a / static_cast<double>(state.iterations());
+  state.counters["ratio"] = r > 0 ? a / r : 0;
+}
+BENCHMARK(BM_AnimateOverRender)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 

@@ -37,6 +37,7 @@ set(CLI_DRAW_SOURCES
   headless_render.cpp
   view_render.cpp
   cmd_animate.cpp
+  frame_sink.cpp
   gait_draw.cpp
   osmesa_context.cpp
   osmesa_routing.cpp

@@ -5,9 +5,7 @@
 // frames go to a temporary directory or file beside it, renamed at the end;
 // Ctrl-C (SIGINT) or SIGTERM stop at the next frame and remove it.
 #include <unistd.h>
-#include <vtkOggTheoraWriter.h>
-#include <vtkRenderWindow.h>
-#include <vtkWindowToImageFilter.h>
+#include <vtkImageData.h>
 
 #include <atomic>
 #include <cmath>
@@ -19,7 +17,11 @@
 #include <memory>
 #include <optional>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_common.hpp"
+#include "frame_sink.hpp"
+#include "output_files.hpp"
 #include "headless_render.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
@@ -50,6 +52,7 @@ struct AnimateArgs {
   std::optional<std::string> knee_model;
   std::optional<std::string> knee_models;
   std::string name = "frame_{frame:04}.png";
+  std::optional<std::string> label_boxes;  // --label-boxes FILE.json: every frame's texts
   ImageCliOptions image;  // --background, --scale
   RingCliOptions ring;
 };
@@ -192,106 +195,136 @@ std::string caption(const Samples& s, size_t i) {
   return buf;
 }
 
-int run_animate(const AnimateArgs& a) {
-  // Validate everything before solving, rendering or writing anything.
-  require_in_range("--fps", a.fps, 1, 120, "frames/s");
-  const ViewKind view = view_from_string(a.view, "--view");
-  const ImageSize size = parse_size(a.size, "--size");
-  const ImageStyle style = image_style(a.image, size);
-  const scene::CameraPreset camera = with_flag("--camera", [&] { return scene::camera_from_string(a.camera); });
+// Everything validated before solving, rendering or writing anything.
+struct AnimatePlan {
+  ViewKind view = ViewKind::Both;
+  ImageSize size;
+  ImageStyle style;
+  scene::CameraPreset camera = scene::CameraPreset::Iso;
   scene::SceneOptions opt;
-  opt.color = with_flag("--color-by", [&] { return scene::color_field_from_string(a.color_by); });
+  RingDesign design;
+  KneeModel knee = KneeModel::RollingSliding;
+  std::vector<KneeModel> models = {KneeModel::Pin, KneeModel::RollingSliding};
+  NameTemplate name;
+  bool video = false;
+  Samples samples;
+};
+
+AnimatePlan plan_animate(const AnimateArgs& a) {
+  AnimatePlan p;
+  require_in_range("--fps", a.fps, 1, 120, "frames/s");
+  p.view = view_from_string(a.view, "--view");
+  p.size = parse_size(a.size, "--size");
+  p.style = image_style(a.image, p.size);
+  p.camera = with_flag("--camera", [&] { return scene::camera_from_string(a.camera); });
+  p.opt.color = with_flag("--color-by", [&] { return scene::color_field_from_string(a.color_by); });
   require_in_range("--thickness-scale", a.thickness_scale, 1, 100);
-  opt.thickness_exaggeration = a.thickness_scale;
-  const RingDesign design = ring_design(a.ring);
-  const KneeModel knee = with_flag("--knee-model", [&] {
-    if (!a.knee_model) return design.knee == KneeJoint::Bio ? KneeModel::RollingSliding : KneeModel::Pin;
+  p.opt.thickness_exaggeration = a.thickness_scale;
+  p.design = ring_design(a.ring);
+  p.knee = with_flag("--knee-model", [&] {
+    if (!a.knee_model) return p.design.knee == KneeJoint::Bio ? KneeModel::RollingSliding : KneeModel::Pin;
     return knee_model_from_string(*a.knee_model);
   });
-  std::vector<KneeModel> models = {KneeModel::Pin, KneeModel::RollingSliding};
   if (a.knee_models)
-    models = with_flag("--knee-models", [&] { return scene::knee_models_from_string(*a.knee_models); });
-  else if (view == ViewKind::Both)
-    models = {knee};
-  const NameTemplate name = parse_name(a.name);
-  const bool video = is_video(a.out);
-  if (video && a.name != AnimateArgs{}.name) throw InvalidInput("--name applies to PNG frames, not to --out FILE.ogv");
-  if (video && (size.width % 2 || size.height % 2))
+    p.models = with_flag("--knee-models", [&] { return scene::knee_models_from_string(*a.knee_models); });
+  else if (p.view == ViewKind::Both)
+    p.models = {p.knee};
+  p.name = parse_name(a.name);
+  p.video = is_video(a.out);
+  if (p.video && a.name != AnimateArgs{}.name) throw InvalidInput("--name applies to PNG frames, not to --out FILE.ogv");
+  if (p.video && (p.size.width % 2 || p.size.height % 2))
     throw InvalidInput("--size " + a.size + ": a Theora video needs an even width and height");
-  if (video && style.background == Background::Transparent)
+  if (p.video && p.style.background == Background::Transparent)
     throw InvalidInput("--background transparent: a Theora video has no alpha (use PNG frames, or light or dark)");
-  const Samples s = a.motion ? motion_samples(a) : sweep_samples(a.theta_deg);
-  PendingOutput out(a.out, video);
+  if (a.label_boxes) check_writable(*a.label_boxes, "--label-boxes");
+  p.samples = a.motion ? motion_samples(a) : sweep_samples(a.theta_deg);
+  return p;
+}
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+// The ring at every sample, warm-started from frame to frame (RingModel::sweep);
+// an exit code if interrupted or not converged.
+std::optional<int> solve_ring(const AnimateArgs& a, const AnimatePlan& p, std::vector<RingSolution>& ring) {
+  if (!shows_ring(p.view)) return std::nullopt;
+  const Samples& s = p.samples;
   const int n = static_cast<int>(s.theta.size());
-
-  // The ring, warm-started from frame to frame (RingModel::sweep).
-  std::vector<RingSolution> ring;
-  if (shows_ring(view)) {
-    const RingModel model(design, shooting_options(a.ring), formulation(a.ring));
-    ring = model.sweep(s.theta, [&](int done, int total) {
-      progress("ring solved", done, total);
-      return !g_stop;
-    });
-    if (g_stop) {
-      std::cerr << "kneering-cli animate: interrupted; nothing written\n";
-      return kExitInterrupted;
-    }
-    if (static_cast<int>(ring.size()) < n || !ring.back().summary.IsSolutionUsable()) {
-      const RingSolution& bad = ring.empty() ? RingSolution{} : ring.back();
-      std::cerr << "kneering-cli: not converged: ring solve at theta = "
-                << format_number(rad_to_deg(s.theta[std::min<size_t>(ring.empty() ? 0 : ring.size() - 1, n - 1)]))
-                << " deg: " << bad.summary.BriefReport() << "; nothing written\n";
-      return kExitNotConverged;
-    }
+  const RingModel model(p.design, shooting_options(a.ring), formulation(a.ring));
+  ring = model.sweep(s.theta, [&](int done, int total) {
+    progress("ring solved", done, total);
+    return !g_stop;
+  });
+  if (g_stop) {
+    std::cerr << "kneering-cli animate: interrupted; nothing written\n";
+    return kExitInterrupted;
   }
+  if (static_cast<int>(ring.size()) < n || !ring.back().summary.IsSolutionUsable()) {
+    const RingSolution& bad = ring.empty() ? RingSolution{} : ring.back();
+    std::cerr << "kneering-cli: not converged: ring solve at theta = "
+              << format_number(rad_to_deg(s.theta[std::min<size_t>(ring.empty() ? 0 : ring.size() - 1, n - 1)]))
+              << " deg: " << bad.summary.BriefReport() << "; nothing written\n";
+    return kExitNotConverged;
+  }
+  return std::nullopt;
+}
 
+FrameState frame_state(const AnimatePlan& p, const std::vector<RingSolution>& ring, size_t i) {
+  const Samples& s = p.samples;
+  FrameState st;
+  st.ring = scene::SceneInput{p.design, shows_ring(p.view) ? ring[i] : RingSolution{}, p.knee, s.theta[i], ""};
+  if (shows_ring(p.view))
+    st.ring.status = (s.t.empty() ? std::string() : caption(s, i) + "   ") + ring[i].summary.BriefReport();
+  st.knee = {p.design.knee_geometry, p.models, s.theta[i], s.omega[i], caption(s, i)};
+  return st;
+}
+
+// {"frames": [{"frame": i, "labels": [...]}, ...]}: label_boxes_json per frame.
+void write_frame_boxes(const std::vector<std::vector<state::LabelBox>>& frames, const std::string& path) {
+  nlohmann::ordered_json doc = {{"frames", nlohmann::ordered_json::array()}};
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const auto labels = nlohmann::ordered_json::parse(state::label_boxes_json(frames[i]))["labels"];
+    doc["frames"].push_back({{"frame", i}, {"labels", labels}});
+  }
+  const std::string text = doc.dump(1) + "\n";
+  write_file_atomically(path, std::vector<unsigned char>(text.begin(), text.end()), "--label-boxes");
+}
+
+// Renders every frame and hands it to the encoder thread (FrameSink), which
+// writes it while the next one renders.
+int write_frames(const AnimateArgs& a, const AnimatePlan& p, const std::vector<RingSolution>& ring) {
+  const int n = static_cast<int>(p.samples.theta.size());
+  PendingOutput out(a.out, p.video);
   out.open();
-  FrameRenderer frames(view, size, opt, camera, style);
-  vtkSmartPointer<vtkWindowToImageFilter> grab;
-  vtkSmartPointer<vtkOggTheoraWriter> writer;
-  if (video) {
-    grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-    grab->SetInput(frames.window());
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->ShouldRerenderOff();
-    writer = vtkSmartPointer<vtkOggTheoraWriter>::New();
-    writer->SetInputConnection(grab->GetOutputPort());
-    writer->SetFileName(out.temp().c_str());
-    writer->SetRate(static_cast<int>(std::lround(a.fps)));
-    writer->SetQuality(2);
-  }
+  FrameRenderer frames(p.view, p.size, p.opt, p.camera, p.style);
+  const fs::path dir = out.temp();
+  std::unique_ptr<FrameSink> sink =
+      p.video ? FrameSink::video(out.temp().string(), static_cast<int>(std::lround(a.fps)))
+              : FrameSink::pngs([dir, name = p.name](int i) { return (dir / name(i)).string(); });
+  std::vector<std::vector<state::LabelBox>> boxes;
   for (int i = 0; i < n; ++i) {
     if (g_stop) {
-      if (writer) writer->End();
+      sink.reset();
       std::cerr << "kneering-cli animate: interrupted at frame " << i << "/" << n << "; nothing written\n";
       return kExitInterrupted;
     }
-    FrameState st;
-    st.ring = scene::SceneInput{design, shows_ring(view) ? ring[i] : RingSolution{}, knee, s.theta[i], ""};
-    if (shows_ring(view)) st.ring.status = (s.t.empty() ? std::string() : caption(s, i) + "   ") + ring[i].summary.BriefReport();
-    st.knee = {design.knee_geometry, models, s.theta[i], s.omega[i], caption(s, i)};
-    frames.render(st);
-    if (video) {
-      grab->Modified();
-      if (i == 0) writer->Start();
-      writer->Write();
-    } else {
-      const auto png = frames.png();
-      std::ofstream f(out.temp() / name(i), std::ios::binary);
-      f.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-      if (!f) throw std::runtime_error("could not write frame " + (out.temp() / name(i)).string());
-    }
+    frames.render(frame_state(p, ring, i));
+    sink->push(frames.image(), i);
+    if (a.label_boxes) boxes.push_back(frames.label_boxes());
     progress("frame", i + 1, n);
   }
-  if (writer) writer->End();
-  if (video && writer->GetError()) throw std::runtime_error("the Ogg/Theora writer failed");
+  sink->finish();
+  if (a.label_boxes) write_frame_boxes(boxes, *a.label_boxes);
   out.commit();
   std::cerr << "kneering-cli animate: wrote " << n << " frames to " << a.out << "\n";
   return kExitOk;
+}
+
+int run_animate(const AnimateArgs& a) {
+  const AnimatePlan p = plan_animate(a);
+  { const PendingOutput check(a.out, p.video); }  // --out is checked before the solve
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::vector<RingSolution> ring;
+  if (const auto code = solve_ring(a, p, ring)) return *code;
+  return write_frames(a, p, ring);
 }
 
 }  // namespace
@@ -326,6 +359,8 @@ Command register_animate(CLI::App& app) {
   sub->add_option("--knee-models", args->knee_models,
                   "knee view: one or two of pin, 1, 2, 3 (default pin,3; with --view both the drawn knee)");
   sub->add_option("--name", args->name, "PNG file names, {frame} or {frame:0N} numbered from 0")->capture_default_str();
+  sub->add_option("--label-boxes", args->label_boxes,
+                  "also write every text drawn, per frame: {\"frames\": [{\"frame\", \"labels\"}]} (docs/RENDERING.md)");
   add_image_options(sub, args->image, false);
   add_ring_options(sub, *&args->ring);
   return {sub, [args] { return run_animate(*args); }};

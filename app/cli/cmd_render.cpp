@@ -27,7 +27,15 @@ struct RenderArgs {
   ImageCliOptions image;  // --background, --scale, --format
   std::string view = "ring";             // --view knee | ring | both (view_render.hpp)
   std::optional<std::string> knee_models;  // --knee-models; not given: pin,3 (knee), the drawn knee (both)
+  std::optional<std::string> label_boxes;  // --label-boxes FILE.json
 };
+
+// The PNG, then (if asked) every text drawn as JSON (docs/RENDERING.md "Label boxes").
+void write_outputs(const RenderArgs& a, const std::vector<unsigned char>& png,
+                   const std::vector<state::LabelBox>& boxes) {
+  write_file_atomically(a.out, png, "--out");
+  if (a.label_boxes) state::write_label_boxes(boxes, *a.label_boxes);
+}
 
 KneeModel drawn_knee(const RenderArgs& a, const RingDesign& d) {
   if (!a.knee_model) return d.knee == KneeJoint::Bio ? KneeModel::RollingSliding : KneeModel::Pin;
@@ -58,10 +66,11 @@ int run_render(const RenderArgs& a) {
   else if (view == ViewKind::Both)
     knee_in.models = {knee};
   check_writable(a.out, "--out");
+  if (a.label_boxes) check_writable(*a.label_boxes, "--label-boxes");
   if (view == ViewKind::Knee) {  // no ring to solve
     FrameRenderer frames(view, size, opt, camera, style);
     frames.render({scene::SceneInput{design, {}, knee, knee_in.theta, ""}, knee_in});
-    write_file_atomically(a.out, frames.png(), "--out");
+    write_outputs(a, frames.png(), frames.label_boxes());
     return kExitOk;
   }
 
@@ -77,10 +86,12 @@ int run_render(const RenderArgs& a) {
   if (view == ViewKind::Both) {
     FrameRenderer frames(view, size, opt, camera, style);
     frames.render({in, knee_in});
-    write_file_atomically(a.out, frames.png(), "--out");
+    write_outputs(a, frames.png(), frames.label_boxes());
     return kExitOk;
   }
-  write_file_atomically(a.out, render_scene_png(in, opt, camera, size, style), "--out");
+  std::vector<state::LabelBox> boxes;
+  const auto png = render_scene_png(in, opt, camera, size, style, &boxes);
+  write_outputs(a, png, boxes);
   return kExitOk;
 }
 
@@ -105,6 +116,8 @@ Command register_render(CLI::App& app) {
   sub->add_option("--knee-models", args->knee_models,
                   "knee view: one or two of pin, 1, 2, 3, side by side (default pin,3; with --view both the drawn knee)");
   sub->add_option("--out", args->out, "output PNG file (written to a temporary name, then renamed)")->required();
+  sub->add_option("--label-boxes", args->label_boxes,
+                  "also write every text drawn, as JSON boxes in pixels of the image (docs/RENDERING.md)");
   return {sub, [args] { return run_render(*args); }};
 }
 

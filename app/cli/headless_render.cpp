@@ -71,7 +71,8 @@ const char* extension(ImageFormat f) {
 }
 
 std::vector<unsigned char> render_scene_png(const scene::SceneInput& input, scene::SceneOptions options,
-                                            scene::CameraPreset camera, ImageSize size, const ImageStyle& style) {
+                                            scene::CameraPreset camera, ImageSize size, const ImageStyle& style,
+                                            std::vector<state::LabelBox>* boxes) {
   if (style.format != ImageFormat::Png)
     throw InvalidInput(std::string("--format ") + extension(style.format) +
                        ": the 3D scene is written as PNG only (vector output is for the 2D charts of `figures`)");
@@ -81,11 +82,12 @@ std::vector<unsigned char> render_scene_png(const scene::SceneInput& input, scen
   options.font_scale *= font_scale_for(size) * k;
   sc.update(input, options);
   if (k != 1) scene::scale_line_widths(sc.renderer(), k);
-  if (style.background == Background::Dark) scene::apply_dark_background(sc.renderer());
+  if (style.background == Background::Dark) sc.set_dark_background(true);
   if (style.background == Background::Transparent) sc.renderer()->SetBackgroundAlpha(0.0);
   win.window()->AddRenderer(sc.renderer());
   sc.set_camera(camera);
   auto png = win.render_png(1, style.background == Background::Transparent);
+  if (boxes) *boxes = sc.label_boxes();
   win.window()->RemoveRenderer(sc.renderer());
   return png;
 }

@@ -42,9 +42,11 @@ ImageStyle image_style(const ImageCliOptions& o, ImageSize size);
 // "png", "pdf", "svg": the file extension of a format.
 const char* extension(ImageFormat f);
 
+// boxes (if given) receives every text drawn (Scene::label_boxes).
 std::vector<unsigned char> render_scene_png(const scene::SceneInput& input, scene::SceneOptions options,
                                             scene::CameraPreset camera, ImageSize size,
-                                            const ImageStyle& style = {});
+                                            const ImageStyle& style = {},
+                                            std::vector<state::LabelBox>* boxes = nullptr);
 // The figure as PNG, PDF or SVG (style.format; the vector files through
 // scene::export_vector, laid out by the same render). layout (if given)
 // receives {"width", "height", "panels": [{"plot": [x0,y0,x1,y1], "legend": [...]}]},

@@ -2,7 +2,9 @@
 #include "view_render.hpp"
 
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
 #include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
 
 #include <optional>
 
@@ -29,6 +31,7 @@ struct FrameRenderer::Impl {
   std::optional<scene::Scene> ring;
   std::optional<scene::KneeView> knee;
   bool camera_placed = false;
+  vtkSmartPointer<vtkWindowToImageFilter> grab;
   Impl(ViewKind v, ImageSize s, const ImageStyle& st) : view(v), style(st), win(s.width * st.scale, s.height * st.scale) {}
 };
 
@@ -67,7 +70,7 @@ void FrameRenderer::render(const FrameState& state) {
   Impl& im = *impl_;
   if (im.ring) {
     im.ring->update(state.ring, im.ring_options);
-    if (im.style.background == Background::Dark) scene::apply_dark_background(im.ring->renderer());
+    if (im.style.background == Background::Dark) im.ring->set_dark_background(true);
     if (!im.camera_placed) {
       // Once (at the first frame of an animation too): the frame stays put
       // along an animation.
@@ -87,6 +90,33 @@ void FrameRenderer::render(const FrameState& state) {
 
 std::vector<unsigned char> FrameRenderer::png() {
   return impl_->win.render_png(0, impl_->style.background == Background::Transparent);
+}
+
+std::vector<state::LabelBox> FrameRenderer::label_boxes() const {
+  std::vector<state::LabelBox> out;
+  if (impl_->ring) out = impl_->ring->label_boxes();
+  if (impl_->knee)
+    for (const state::LabelBox& b : impl_->knee->label_boxes()) out.push_back(b);
+  return out;
+}
+
+vtkSmartPointer<vtkImageData> FrameRenderer::image() {
+  Impl& im = *impl_;
+  if (!im.grab) {
+    im.grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+    im.grab->SetInput(im.win.window());
+    if (im.style.background == Background::Transparent)
+      im.grab->SetInputBufferTypeToRGBA();
+    else
+      im.grab->SetInputBufferTypeToRGB();
+    im.grab->ReadFrontBufferOff();
+    im.grab->ShouldRerenderOff();
+  }
+  im.grab->Modified();
+  im.grab->Update();
+  auto copy = vtkSmartPointer<vtkImageData>::New();
+  copy->DeepCopy(im.grab->GetOutput());
+  return copy;
 }
 
 vtkRenderWindow* FrameRenderer::window() { return impl_->win.window(); }

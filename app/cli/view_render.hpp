@@ -2,6 +2,8 @@
 // Headless frames of the knee close-up, the ring scene or both side by side
 // (docs/RENDERING.md "Knee view", "Animations"): one window kept across
 // frames, so an animation reuses its actors and GPU resources.
+#include <vtkSmartPointer.h>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +12,7 @@
 #include "kneering/scene/knee_view.hpp"
 #include "kneering/scene/scene.hpp"
 
+class vtkImageData;
 class vtkRenderWindow;
 
 namespace kneering::cli {
@@ -38,6 +41,12 @@ class FrameRenderer {
 
   // Updates the views to state and renders the window.
   void render(const FrameState& state);
+  // Every text drawn in the last frame (the ring's and the knee view's), in
+  // pixels of the image, top-left origin (--label-boxes).
+  std::vector<state::LabelBox> label_boxes() const;
+  // The last rendered frame as an image of its own (RGB, RGBA for a
+  // transparent background), for encoding on another thread.
+  vtkSmartPointer<vtkImageData> image();
   // The last rendered frame as PNG bytes.
   std::vector<unsigned char> png();
   vtkRenderWindow* window();

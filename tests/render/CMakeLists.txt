@@ -40,3 +40,8 @@ vtk_module_autoinit(TARGETS test_knee_view MODULES ${VTK_LIBRARIES})
 # kneering-cli animate: PNG series, Ogg/Theora (ffprobe), bad input, Ctrl-C.
 kneering_add_gtest(test_animate_cli SOURCES test_animate_cli.cpp
   LIBS kneering_png_image kneering_test_support LABELS render)
+
+# --label-boxes of render and animate over a grid of sizes, views, angles and
+# knees: no overlap, inside the image, ink in each box; the JSON round trip.
+kneering_add_gtest(test_label_boxes SOURCES test_label_boxes.cpp
+  LIBS kneering_png_image kneering_test_support kneering::state nlohmann_json::nlohmann_json LABELS render)

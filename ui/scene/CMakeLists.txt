@@ -13,6 +13,8 @@ add_library(kneering_scene STATIC
   src/field_plot.cpp
   src/charts.cpp
   src/label_placement.cpp
+  src/scene_labels.cpp
+  src/unicode_text.cpp
   src/knee_drawing.cpp
   src/knee_view.cpp
   src/cairo_device.cpp
@@ -25,6 +27,6 @@ target_include_directories(kneering_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 # cairo (libcairo2-dev) writes the vector figures (PDF, SVG): docs/LIBRARIES.md.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-target_link_libraries(kneering_scene PUBLIC kneering::core ${VTK_LIBRARIES} PRIVATE PkgConfig::CAIRO)
+target_link_libraries(kneering_scene PUBLIC kneering::core kneering::state ${VTK_LIBRARIES} PRIVATE PkgConfig::CAIRO)
 kneering_warnings(kneering_scene)
 vtk_module_autoinit(TARGETS kneering_scene MODULES ${VTK_LIBRARIES})

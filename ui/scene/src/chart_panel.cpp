@@ -1,6 +1,8 @@
 #include "chart_panel.hpp"
 
 #include "field_plot.hpp"
+#include "label_placement.hpp"
+#include "unicode_text.hpp"
 
 #include <vtkAxis.h>
 #include <vtkBrush.h>
@@ -35,7 +37,7 @@ constexpr unsigned char kPalette[12][3] = {
 double text_grey(ChartTheme theme) { return theme == ChartTheme::Dark ? 0.92 : 0.1; }
 
 void style_text(vtkTextProperty* p, double size, ChartTheme theme = ChartTheme::Light) {
-  p->SetFontFamilyToArial();
+  use_unicode_font(p);
   p->SetFontSize(static_cast<int>(std::lround(size)));
   const double g = text_grey(theme);
   p->SetColor(g, g, g);
@@ -103,7 +105,11 @@ bool PanelChart::Paint(vtkContext2D* painter) {
   if (exact_x_ && w > 10) {
     // Round steps; prefer ones that divide the range so both ends are labelled.
     const double span = x_range_[1] - x_range_[0];
-    const double plot_w = std::max(10.0, static_cast<double>(this->Point2[0] - this->Point1[0]));
+    double plot_w = std::max(10.0, static_cast<double>(this->Point2[0] - this->Point1[0]));
+    if (x_group) {
+      (*x_group)[this] = plot_w;
+      for (const auto& [chart, width] : *x_group) plot_w = std::min(plot_w, width);
+    }
     const double steps[] = {1, 2, 5, 10, 15, 20, 30, 40, 60, 90, 120, 180, 360};
     double step = 0;
     for (bool dividing : {true, false}) {
@@ -173,6 +179,11 @@ bool FigureFrame::Paint(vtkContext2D* painter) {
   tp->SetVerticalJustificationToTop();
   painter->DrawString(0.5f * w, h - 0.6f * static_cast<float>(title_size), title.c_str());
   style_text(tp, note_size, theme);
+  if (!subtitle.empty()) {
+    tp->SetJustificationToCentered();
+    tp->SetVerticalJustificationToTop();
+    painter->DrawString(0.5f * w, h - 1.9f * static_cast<float>(title_size), subtitle.c_str());
+  }
   tp->SetJustificationToLeft();
   tp->SetVerticalJustificationToBottom();
   const float line = 1.5f * static_cast<float>(note_size);
@@ -194,11 +205,18 @@ bool PanelChart::CornerIsEmpty(int horizontal, int vertical, const vtkRectf& r) 
   if (!(px1 - px0 > w && py1 - py0 > h && ax1 > ax0 && ay1 > ay0)) return false;
   const double lx0 = horizontal == vtkChartLegend::LEFT ? px0 : px1 - w;
   const double ly0 = vertical == vtkChartLegend::BOTTOM ? py0 : py1 - h;
-  return std::none_of(points.begin(), points.end(), [&](const std::array<double, 2>& p) {
-    const double x = px0 + (p[0] - ax0) / (ax1 - ax0) * (px1 - px0);
-    const double y = py0 + (p[1] - ay0) / (ay1 - ay0) * (py1 - py0);
-    return x >= lx0 && x <= lx0 + w && y >= ly0 && y <= ly0 + h;
-  });
+  auto px = [&](const std::array<double, 2>& p) {
+    return Eigen::Vector2d(px0 + (p[0] - ax0) / (ax1 - ax0) * (px1 - px0), py0 + (p[1] - ay0) / (ay1 - ay0) * (py1 - py0));
+  };
+  const PxBox box{lx0, ly0, lx0 + w, ly0 + h};
+  // Neither a data point nor the line between two (a curve crossing the corner).
+  for (const auto& p : points)
+    if (const Eigen::Vector2d q = px(p); q.x() >= box.x0 && q.x() <= box.x1 && q.y() >= box.y0 && q.y() <= box.y1)
+      return false;
+  for (const auto& c : curves)
+    for (size_t i = 1; i < c.size(); ++i)
+      if (segment_hits_box(px(c[i - 1]), px(c[i]), box)) return false;
+  return true;
 }
 
 // The legend stays off the data: on the right of the plot; where that would
@@ -261,14 +279,14 @@ void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) 
   const double fs = style.font_scale;
   const ChartTheme th = style.theme;
   const bool dark = th == ChartTheme::Dark;
-  chart->SetTitle(panel.title.empty() ? panel.title : panel.title + "\n ");
+  chart->SetTitle(panel.title.empty() ? panel.title : unicode_label(panel.title) + "\n ");
   style_text(chart->GetTitleProperties(), 18 * fs, th);
   chart->GetTitleProperties()->SetBold(true);
   const std::pair<int, const std::string*> axes[2] = {{vtkAxis::BOTTOM, &panel.x_label},
                                                       {vtkAxis::LEFT, &panel.y_label}};
   for (const auto& [id, label] : axes) {
     vtkAxis* ax = chart->GetAxis(id);
-    ax->SetTitle(*label);
+    ax->SetTitle(unicode_label(*label));
     style_text(ax->GetTitleProperties(), 17 * fs, th);
     style_text(ax->GetLabelProperties(), 15 * fs, th);
     // Lines and ticks scale with the text (--scale: the same look at every size).
@@ -303,15 +321,17 @@ void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) 
     auto table = series_table(s);
     vtkPlot* plot = chart->AddPlot(s.markers ? vtkChart::POINTS : vtkChart::LINE);
     plot->SetInputData(table, 0, 1);
-    plot->SetLabel(s.name);
+    plot->SetLabel(unicode_label(s.name));
     plot->SetColor(c[0], c[1], c[2], 255);
     plot->SetWidth(static_cast<float>(2.5 * fs));
     if (s.dashed) plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
     if (s.markers)
       if (auto* pts = vtkPlotPoints::SafeDownCast(plot)) pts->SetMarkerSize(static_cast<float>(8 * fs));
+    chart->curves.emplace_back();
     for (size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
       chart->points.push_back({s.x[i], s.y[i]});
+      if (!s.markers) chart->curves.back().push_back({s.x[i], s.y[i]});
       b[0] = std::min(b[0], s.x[i]), b[1] = std::max(b[1], s.x[i]);
       b[2] = std::min(b[2], s.y[i]), b[3] = std::max(b[3], s.y[i]);
     }

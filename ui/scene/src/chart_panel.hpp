@@ -7,6 +7,8 @@
 #include <vtkRect.h>
 
 #include <array>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,10 +34,18 @@ class PanelChart : public vtkChartXY {
   // The value axis: round ticks (nice_ticks) enclosing [y0, y1], labels at
   // least min_px apart in the plot height of the previous layout.
   void SetNiceY(double y0, double y1, double min_px);
+  // Panels of one figure sharing a theta axis: each records its plot width,
+  // all choose the tick step for the narrowest (the same ticks on each).
+  std::shared_ptr<std::map<const PanelChart*, double>> x_group;
+  bool ExactX(double range[2]) const {
+    range[0] = x_range_[0], range[1] = x_range_[1];
+    return exact_x_;
+  }
   int panel_index = 0;
   bool painted = false;
   vtkSmartPointer<vtkTable> marker;  // the vertical line's (x, y) table, if any
   std::vector<std::array<double, 2>> points;  // the series' data points (legend placement)
+  std::vector<std::vector<std::array<double, 2>>> curves;  // each line series' points, in order
   PanelLayout layout;  // of the last paint
 
  protected:
@@ -69,7 +79,10 @@ class FigureFrame : public vtkContextItem {
   vtkTypeMacro(FigureFrame, vtkContextItem)
   bool Paint(vtkContext2D* painter) override;
   std::string title;
+  std::string subtitle;  // what the line styles mean on these panels
   std::vector<std::string> notes;
+  FigureData figure;  // as built, for set_font_scale
+  ChartStyle style;
   int title_size = 22, note_size = 15;
   ChartTheme theme = ChartTheme::Light;
 

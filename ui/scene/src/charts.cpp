@@ -11,11 +11,15 @@
 #include <vtkVector.h>
 
 #include <algorithm>
+#include <array>
+#include <map>
+#include <memory>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "chart_panel.hpp"
+#include "unicode_text.hpp"
 
 namespace kneering::scene {
 
@@ -38,6 +42,47 @@ std::vector<double> nice_ticks(double lo, double hi, int max_intervals) {
   return {lo, hi};  // unreachable: 20 x mag >= 2 x raw always fits
 }
 
+namespace {
+
+// Panels with the same exact theta range share their tick step (PanelChart::x_group).
+void share_theta_ticks(const std::vector<detail::PanelChart*>& charts) {
+  std::vector<std::pair<std::array<double, 2>, std::shared_ptr<std::map<const detail::PanelChart*, double>>>> groups;
+  for (detail::PanelChart* chart : charts) {
+      double r[2];
+      if (!chart->ExactX(r)) continue;
+      auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == std::array{r[0], r[1]}; });
+      if (it == groups.end())
+        it = groups.insert(groups.end(), {{r[0], r[1]}, std::make_shared<std::map<const detail::PanelChart*, double>>()});
+      chart->x_group = it->second;
+  }
+}
+
+// What the line styles mean on these panels: the dashed series by name, the
+// dash-dot marker line ("" if every line is solid).
+std::string line_styles(const FigureData& fig, const ChartStyle& style) {
+  std::vector<std::string> dashed;
+  for (const Panel& p : fig.panels)
+    for (const Series& s : p.series)
+      if (s.dashed && std::find(dashed.begin(), dashed.end(), s.name) == dashed.end()) dashed.push_back(s.name);
+  std::string out;
+  for (size_t i = 0; i < dashed.size(); ++i) out += (i ? ", " : "dashed: ") + detail::unicode_label(dashed[i]);
+  if (style.marker_x) out += std::string(out.empty() ? "" : ";   ") + detail::unicode_label("dash-dot: the current theta");
+  return out;
+}
+
+}  // namespace
+
+void set_font_scale(vtkContextScene* scene, double font_scale) {
+  for (unsigned int k = 0; k < scene->GetNumberOfItems(); ++k)
+    if (auto* frame = detail::FigureFrame::SafeDownCast(scene->GetItem(k))) {
+      const FigureData fig = frame->figure;
+      ChartStyle style = frame->style;
+      style.font_scale = font_scale;
+      build_figure(scene, fig, style);
+      return;
+    }
+}
+
 void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyle& style) {
   scene->ClearItems();
   const int n = std::max<int>(1, static_cast<int>(fig.panels.size()));
@@ -48,13 +93,17 @@ void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyl
   auto frame = vtkSmartPointer<detail::FigureFrame>::New();
   frame->title = fig.title.empty() ? fig.id : fig.title;
   frame->notes = fig.notes;
+  frame->subtitle = line_styles(fig, style);
+  frame->figure = fig;
+  frame->style = style;
   frame->title_size = static_cast<int>(std::lround(22 * fs));
   frame->note_size = static_cast<int>(std::lround(15 * fs));
   frame->theme = style.theme;
 
   auto matrix = vtkSmartPointer<vtkChartMatrix>::New();
   matrix->SetSize(vtkVector2i(cols, rows));
-  const int top = static_cast<int>(std::lround(2.2 * frame->title_size));
+  const int top = static_cast<int>(
+      std::lround(2.2 * frame->title_size + (frame->subtitle.empty() ? 0.0 : 1.3 * frame->note_size)));
   const int bottom = static_cast<int>(std::lround((0.6 + 1.5 * static_cast<double>(fig.notes.size())) * frame->note_size));
   matrix->SetBorders(static_cast<int>(10 * fs), bottom, static_cast<int>(10 * fs), top);
   matrix->SetGutter(vtkVector2f(static_cast<float>(30 * fs), static_cast<float>(30 * fs)));
@@ -66,8 +115,10 @@ void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyl
   };
   bool shared = fig.panels.size() > 1;
   for (const Panel& p : fig.panels) shared = shared && names(p) == names(fig.panels.front());
+  std::vector<detail::PanelChart*> charts;
   for (int i = 0; i < static_cast<int>(fig.panels.size()); ++i) {
     auto chart = vtkSmartPointer<detail::PanelChart>::New();
+    charts.push_back(chart);
     detail::fill_chart(chart, fig.panels[static_cast<size_t>(i)], style);
     if (shared && i + 1 < static_cast<int>(fig.panels.size())) chart->SetShowLegend(false);
     chart->panel_index = i;
@@ -78,6 +129,7 @@ void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyl
     if (i == last && (last + 1) % cols != 0)
       matrix->SetChartSpan(vtkVector2i(i % cols, rows - 1 - i / cols), vtkVector2i(cols - i % cols, 1));
   }
+  share_theta_ticks(charts);
   scene->AddItem(matrix);
   scene->AddItem(frame);
 }

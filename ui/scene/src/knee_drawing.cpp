@@ -5,6 +5,7 @@
 #include "knee_drawing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -85,18 +86,26 @@ Pts2 contour(KneeModel m, const KneePose& p, const KneeGeometry& g) {
   return pts;
 }
 
-KneePanel build(KneeModel m, double theta, const KneeGeometry& g, double omega) {
-  KneePanel k;
-  k.model = m;
-  k.title = knee_model_title(m);
-  const KneePose p = knee_pose(m, theta, g, omega);
-  k.pose = p;
-  const KneeKinematics& kin = p.kinematics;
-  const double x0 = m_to_mm(g.x0), xc = m_to_mm(kin.contact);
-  const V2 C = mm(p.contact), Ci = mm(p.initial_contact), axis = mm(p.to_plateau(condyle_axis_point(m, g)));
+// What the parts of one panel share: the pose at theta and its points, mm.
+struct PanelCtx {
+  PanelCtx(KneeModel model, double th, const KneeGeometry& geo, const KneePose& pose)
+      : m(model), theta(th), g(geo), p(pose) {}
+  KneeModel m;
+  double theta;
+  const KneeGeometry& g;
+  KneePose p;
+  double x0 = 0, xc = 0;
+  V2 C, Ci, axis;
+  V2 fu;             // the femur's direction
+  double fl = 0;     // drawn length of the femur's axis
+  double h_mm = 0, sr = 0, ss = 0, vr = 0, vs = 0;
+  double y_roll = -kSlabDepth - 6, y_slide = -kSlabDepth - 13;
+  V2 va;             // where the velocity arrows start
+};
 
-  // Tibial plateau (a slab whose top is the plateau) and the condyle.
-  const double sx0 = -14, sx1 = x0 + m_to_mm(std::max({g.a, g.r2, g.b_e})) + 8;
+// Tibial plateau (a slab whose top is the plateau), the femur's shaft and the condyle.
+void draw_bones(KneePanel& k, PanelCtx& c) {
+  const double sx0 = -14, sx1 = c.x0 + m_to_mm(std::max({c.g.a, c.g.r2, c.g.b_e})) + 8;
   const Pts2 slab = {{sx0, -kSlabDepth}, {sx1, -kSlabDepth}, {sx1, 0}, {sx0, 0}};
   k.fills.push_back({slab, kBone, "plateau"});
   Pts2 slab_edge = slab;
@@ -104,13 +113,15 @@ KneePanel build(KneeModel m, double theta, const KneeGeometry& g, double omega) 
   k.strokes.push_back({slab_edge, kBoneEdge, 2.0, "plateau_edge"});
   // The femur: its shaft from the condyle's axis point toward the hip (kept
   // above the plateau in deep flexion), then the condyle over it.
-  const V2 fu = p.rotation * V2(0, 1), fn(-fu.y(), fu.x());
-  double fl = kFemurAxis, sl = 0.8 * kFemurAxis;
+  c.fu = c.p.rotation * V2(0, 1);
+  const V2 fu = c.fu, fn(-fu.y(), fu.x()), axis = c.axis;
+  c.fl = kFemurAxis;
+  double sl = 0.8 * kFemurAxis;
   if (fu.y() < 0) {
-    fl = std::min(fl, (axis.y() - 2.0) / -fu.y());
+    c.fl = std::min(c.fl, (axis.y() - 2.0) / -fu.y());
     sl = std::max(0.0, std::min(sl, (axis.y() - 1.0 - kShaftHalfWidth * std::abs(fu.x())) / -fu.y()));
   }
-  const Pts2 cont = contour(m, p, g);
+  const Pts2 cont = contour(c.m, c.p, c.g);
   if (sl > 1) {
     const Pts2 shaft = {axis - kShaftHalfWidth * fn, axis + kShaftHalfWidth * fn,
                         axis + kShaftHalfWidth * fn + sl * fu, axis - kShaftHalfWidth * fn + sl * fu};
@@ -129,87 +140,111 @@ KneePanel build(KneeModel m, double theta, const KneeGeometry& g, double omega) 
   Pts2 edge = cont;
   edge.push_back(cont.front());
   k.strokes.push_back({edge, kBoneEdge, 2.5, "condyle_edge"});
+}
 
-  // Femur axis, tibia axis (through x0, down), and theta between them.
-  dashed(k, axis, axis + fl * fu, kAxis, 2.0, 7, 3);
-  dashed(k, {x0, -kSlabDepth}, {x0, -kSlabDepth - kTibiaAxis}, kAxis, 2.0, 7, 3);
-  if (theta > 1e-3) {
-    dashed(k, axis, axis + V2(0, 28), kAxis, 1.2, 3, 3);  // the tibia's direction at the femur
+// Femur axis, tibia axis (through x0, down), theta between them, and the
+// traces of the contact from 0 to theta: on the condyle (length s_roll) and
+// on the plateau (from x0 to x_C).
+void draw_axes_and_traces(KneePanel& k, const PanelCtx& c) {
+  dashed(k, c.axis, c.axis + c.fl * c.fu, kAxis, 2.0, 7, 3);
+  dashed(k, {c.x0, -kSlabDepth}, {c.x0, -kSlabDepth - kTibiaAxis}, kAxis, 2.0, 7, 3);
+  if (c.theta > 1e-3) {
+    dashed(k, c.axis, c.axis + V2(0, 28), kAxis, 1.2, 3, 3);  // the tibia's direction at the femur
     Pts2 a;
     for (int i = 0; i <= 40; ++i) {
-      const double t = theta * i / 40;
-      a.push_back(axis + 18.0 * V2(-std::sin(t), std::cos(t)));
+      const double t = c.theta * i / 40;
+      a.push_back(c.axis + 18.0 * V2(-std::sin(t), std::cos(t)));
     }
     k.strokes.push_back({a, kAxis, 1.5, "theta_arc"});
   }
-
-  // Traces of the contact from 0 to theta: on the condyle (length s_roll) and
-  // on the plateau (from x0 to x_C).
-  if (m != KneeModel::Pin && kin.s_roll > 0) {
+  if (c.m != KneeModel::Pin && c.p.kinematics.s_roll > 0) {
     Pts2 tr;
-    for (const V2& q : condyle_trace(m, theta, g)) tr.push_back(mm(p.to_plateau(q)));
+    for (const V2& q : condyle_trace(c.m, c.theta, c.g)) tr.push_back(mm(c.p.to_plateau(q)));
     k.strokes.push_back({tr, kRoll, 5.0, "condyle_trace"});
-    k.strokes.push_back({{V2(x0, 0), C}, kPlateau, 5.0, "plateau_trace"});
+    k.strokes.push_back({{V2(c.x0, 0), c.C}, kPlateau, 5.0, "plateau_trace"});
   }
+}
 
-  // h: C_i's height over the plateau; s_roll back from x0, s_slide forward to C.
-  const double h_mm = Ci.y();  // the pin has no C_i: h = 0 (MODEL.md §3)
-  if (m != KneeModel::Pin && h_mm > 0.3) dimension(k, {Ci.x(), 0}, Ci, kHeight, "h");
-  const double sr = m_to_mm(kin.s_roll), ss = m_to_mm(kin.s_slide);
-  const double y_roll = -kSlabDepth - 6, y_slide = -kSlabDepth - 13;
-  if (sr > 0.3) {
-    dimension(k, {x0, y_roll}, {x0 - sr, y_roll}, kRoll, "s_roll");
-    dashed(k, {x0 - sr, -kSlabDepth}, {x0 - sr, y_slide - 2}, kAxis, 1.0, 2, 2);
+// h: C_i's height over the plateau; s_roll back from x0, s_slide forward to
+// C; the velocities at the contact (1), (2): rolling moves C back, sliding forward.
+void draw_dimensions(KneePanel& k, const PanelCtx& c) {
+  if (c.m != KneeModel::Pin && c.h_mm > 0.3) dimension(k, {c.Ci.x(), 0}, c.Ci, kHeight, "h");
+  if (c.sr > 0.3) {
+    dimension(k, {c.x0, c.y_roll}, {c.x0 - c.sr, c.y_roll}, kRoll, "s_roll");
+    dashed(k, {c.x0 - c.sr, -kSlabDepth}, {c.x0 - c.sr, c.y_slide - 2}, kAxis, 1.0, 2, 2);
   }
-  if (ss > 0.3) {
-    dimension(k, {x0 - sr, y_slide}, {xc, y_slide}, kSlide, "s_slide");
-    dashed(k, {xc, -kSlabDepth}, {xc, y_slide - 2}, kAxis, 1.0, 2, 2);
+  if (c.ss > 0.3) {
+    dimension(k, {c.x0 - c.sr, c.y_slide}, {c.xc, c.y_slide}, kSlide, "s_slide");
+    dashed(k, {c.xc, -kSlabDepth}, {c.xc, c.y_slide - 2}, kAxis, 1.0, 2, 2);
   }
-
-  // Velocities at the contact (1), (2): rolling moves C back, sliding forward.
-  const double vr = m_to_mm(kin.v_roll) * kArrowSeconds, vs = m_to_mm(kin.v_slide) * kArrowSeconds;
-  const V2 va(C.x(), -0.5 * kSlabDepth);
-  if (std::abs(vr) > 0.5) arrow(k, va, va - V2(vr, 0), kRoll, "v_roll");
-  if (std::abs(vs) > 0.5) arrow(k, va, va + V2(vs, 0), kSlide, "v_slide");
-
+  if (std::abs(c.vr) > 0.5) arrow(k, c.va, c.va - V2(c.vr, 0), kRoll, "v_roll");
+  if (std::abs(c.vs) > 0.5) arrow(k, c.va, c.va + V2(c.vs, 0), kSlide, "v_slide");
   // Points: IPTC, C_i, ICR, C (on top).
   k.marks.push_back({{V2(-1.2, 0), V2(1.2, 0), V2(0, 3)}, kIptc, "iptc"});
-  if (m != KneeModel::Pin) k.marks.push_back({circle(Ci, 1.3), kRollText, "initial_contact"});
-  const V2 icr = mm(p.icr);
+  if (c.m != KneeModel::Pin) k.marks.push_back({circle(c.Ci, 1.3), kRollText, "initial_contact"});
+  const V2 icr = mm(c.p.icr);
   k.strokes.push_back({circle(icr, 2.4, 24), kIcr, 2.0, "icr"});
   k.strokes.back().pts.push_back(k.strokes.back().pts.front());
   k.strokes.push_back({{icr - V2(3.4, 0), icr + V2(3.4, 0)}, kIcr, 1.5, ""});
   k.strokes.push_back({{icr - V2(0, 3.4), icr + V2(0, 3.4)}, kIcr, 1.5, ""});
-  k.marks.push_back({circle(C, 1.6), kContact, "contact"});
+  k.marks.push_back({circle(c.C, 1.6), kContact, "contact"});
+}
 
-  // Labels, the most constrained first.
-  k.labels.push_back({"C", C, kContact});
-  if (m != KneeModel::Pin) k.labels.push_back({"C_i", Ci, kRollText});
-  k.labels.push_back({m == KneeModel::Pin ? "ICR = pin axis" : "ICR", icr, kIcr});
-  if (std::abs(vr) > 0.5) k.labels.push_back({fmt("v_roll = %.0f mm/s", m_to_mm(kin.v_roll)), va - V2(vr, 0), kRollText});
-  if (std::abs(vs) > 0.5) k.labels.push_back({fmt("v_slide = %.0f mm/s", m_to_mm(kin.v_slide)), va + V2(vs, 0), kSlide});
-  if (m != KneeModel::Pin && h_mm > 0.3) {
-    std::string t = fmt("h = %.1f mm", h_mm);
-    if (std::abs(m_to_mm(kin.h) - h_mm) > 0.05) t += fmt(" (fit (8): %.1f)", m_to_mm(kin.h));
-    k.labels.push_back({t, {Ci.x(), 0.5 * h_mm}, kHeight});
+// Labels, the most constrained first.
+void add_labels(KneePanel& k, const PanelCtx& c) {
+  const KneeKinematics& kin = c.p.kinematics;
+  const KneeModel m = c.m;
+  auto label = [&k](std::string text, const V2& at, Rgb color, std::string shorter = "") {
+    k.labels.push_back({std::move(text), at, color, std::move(shorter)});
+  };
+  label("C", c.C, kContact);
+  if (m != KneeModel::Pin) label("C_i", c.Ci, kRollText);
+  label(m == KneeModel::Pin ? "ICR = pin axis" : "ICR", mm(c.p.icr), kIcr);
+  if (std::abs(c.vr) > 0.5)
+    label(fmt("v_roll = %.0f mm/s", m_to_mm(kin.v_roll)), c.va - V2(c.vr, 0), kRollText);
+  if (std::abs(c.vs) > 0.5)
+    label(fmt("v_slide = %.0f mm/s", m_to_mm(kin.v_slide)), c.va + V2(c.vs, 0), kSlide);
+  if (m != KneeModel::Pin && c.h_mm > 0.3) {
+    std::string t = fmt("h = %.1f mm", c.h_mm);
+    if (std::abs(m_to_mm(kin.h) - c.h_mm) > 0.05) t += fmt(" (fit (8): %.1f)", m_to_mm(kin.h));
+    label(t, {c.Ci.x(), 0.5 * c.h_mm}, kHeight, fmt("h = %.1f mm", c.h_mm));
   }
-  if (sr > 0.3) k.labels.push_back({fmt("s_roll = %.1f mm", sr), {x0 - 0.5 * sr, y_roll}, kRollText});
-  if (ss > 0.3) k.labels.push_back({fmt("s_slide = %.1f mm", ss), {0.5 * (x0 - sr + xc), y_slide}, kSlide});
+  if (c.sr > 0.3) label(fmt("s_roll = %.1f mm", c.sr), {c.x0 - 0.5 * c.sr, c.y_roll}, kRollText);
+  if (c.ss > 0.3)
+    label(fmt("s_slide = %.1f mm", c.ss), {0.5 * (c.x0 - c.sr + c.xc), c.y_slide}, kSlide);
   if (m != KneeModel::Pin && kin.s_roll > 0) {
-    const Pts2& tr = k.strokes[std::find_if(k.strokes.begin(), k.strokes.end(),
-                                             [](const Stroke& s) { return s.name == "condyle_trace"; }) -
-                               k.strokes.begin()]
-                         .pts;
-    k.labels.push_back({fmt("trace on condyle %.1f mm", sr), tr[tr.size() / 2], kRollText});
-    k.labels.push_back({fmt("trace on plateau %.1f mm", std::abs(x0 - xc)), {0.5 * (x0 + xc), 0}, kPlateau});
+    const auto trace = std::find_if(k.strokes.begin(), k.strokes.end(),
+                                    [](const Stroke& s) { return s.name == "condyle_trace"; });
+    const Pts2& tr = trace->pts;
+    label(fmt("trace on condyle %.1f mm", c.sr), tr[tr.size() / 2], kRollText, "condyle trace");
+    label(fmt("trace on plateau %.1f mm", std::abs(c.x0 - c.xc)), {0.5 * (c.x0 + c.xc), 0}, kPlateau, "plateau trace");
   }
-  if (theta > 1e-3) {
-    const double t = 0.5 * theta;
-    k.labels.push_back({fmt("θ = %.0f°", rad_to_deg(theta)), axis + 18.0 * V2(-std::sin(t), std::cos(t)), kAxis});
+  if (c.theta > 1e-3) {
+    const double t = 0.5 * c.theta;
+    label(fmt("θ = %.0f°", rad_to_deg(c.theta)), c.axis + 18.0 * V2(-std::sin(t), std::cos(t)), kAxis);
   }
-  k.labels.push_back({"femur axis", axis + fl * fu, kAxis});
-  k.labels.push_back({"tibia axis", {x0, -kSlabDepth - kTibiaAxis}, kAxis});
-  k.labels.push_back({"IPTC", {0, 0}, kIptc});
+  label("femur axis", c.axis + c.fl * c.fu, kAxis, "femur");
+  label("tibia axis", {c.x0, -kSlabDepth - kTibiaAxis}, kAxis, "tibia");
+  label("IPTC", {0, 0}, kIptc);
+}
+
+KneePanel build(KneeModel m, double theta, const KneeGeometry& g, double omega) {
+  KneePanel k;
+  k.model = m;
+  k.title = knee_model_title(m);
+  PanelCtx c(m, theta, g, knee_pose(m, theta, g, omega));
+  k.pose = c.p;
+  const KneeKinematics& kin = c.p.kinematics;
+  c.x0 = m_to_mm(g.x0), c.xc = m_to_mm(kin.contact);
+  c.C = mm(c.p.contact), c.Ci = mm(c.p.initial_contact), c.axis = mm(c.p.to_plateau(condyle_axis_point(m, g)));
+  c.h_mm = c.Ci.y();  // the pin has no C_i: h = 0 (MODEL.md §3)
+  c.sr = m_to_mm(kin.s_roll), c.ss = m_to_mm(kin.s_slide);
+  c.vr = m_to_mm(kin.v_roll) * kArrowSeconds, c.vs = m_to_mm(kin.v_slide) * kArrowSeconds;
+  c.va = V2(c.C.x(), -0.5 * kSlabDepth);
+  draw_bones(k, c);
+  draw_axes_and_traces(k, c);
+  draw_dimensions(k, c);
+  add_labels(k, c);
   return k;
 }
 
@@ -231,13 +266,27 @@ std::string knee_model_title(KneeModel m) {
 
 KneePanel draw_knee_panel(KneeModel model, double theta, const KneeGeometry& g, double omega) {
   KneePanel k = build(model, theta, g, omega);
-  // A frame that does not move with theta: the union over the whole range.
+  // A frame that does not move with theta: the union over the whole range,
+  // kept for the last inputs (an animation asks for the same one per frame).
+  struct Extent {
+    std::array<double, 8> key;
+    V2 lo, hi;
+  };
+  thread_local std::vector<Extent> cache;
+  const std::array<double, 8> key = {double(static_cast<int>(model)), g.r1, g.r2, g.a, g.b_e, g.x0, g.theta_t, omega};
+  for (const Extent& e : cache)
+    if (e.key == key) {
+      k.lo = e.lo, k.hi = e.hi;
+      return k;
+    }
   V2 lo = V2::Constant(1e9), hi = V2::Constant(-1e9);
   for (double deg = 0; deg <= 150; deg += 10) {
     const KneePanel q = build(model, deg_to_rad(deg), g, omega);
     for (const Fill& f : q.fills) grow(lo, hi, f.pts);
     for (const Stroke& s : q.strokes) grow(lo, hi, s.pts);
   }
+  if (cache.size() >= 8) cache.erase(cache.begin());
+  cache.push_back({key, lo, hi});
   k.lo = lo;
   k.hi = hi;
   return k;

@@ -27,6 +27,7 @@ struct LabelSpec {
   std::string text;
   Eigen::Vector2d anchor;  // mm
   Rgb color;
+  std::string short_text;  // tried when the text finds no free place (then the part before " = ")
 };
 
 struct KneePanel {

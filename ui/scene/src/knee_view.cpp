@@ -134,11 +134,45 @@ struct KneeView::Impl {
   vtkSmartPointer<vtkActor> leaders;
   std::vector<vtkSmartPointer<vtkTextActor>> texts;  // titles, then the labels
   std::vector<KneeLabelBox> placed;
+  std::vector<KneeLabelBox> titles;  // the state line and the panel titles as drawn
   int laid_w = -1, laid_h = -1;
   bool dirty = true;
 
+  // The layout of one render, in viewport pixels (origin bottom-left).
+  struct Frame {
+    int w = 0, h = 0, dpi = 72;
+    double fs = 1, pad = 0, band = 0;  // font scale, margin, px above the drawing
+    int panel_font = 14;
+    double s = 1;   // px per mm
+    V2 focal{0, 0};
+    V2 px(const V2& wpt) const { return V2((wpt.x() - focal.x()) * s + 0.5 * w, (wpt.y() - focal.y()) * s + 0.5 * h); }
+    V2 world(const V2& p) const { return focal + (p - V2(0.5 * w, 0.5 * h)) / s; }
+  };
+  struct PanelLabels {
+    std::vector<LabelRequest> requests;
+    std::vector<std::vector<std::string>> forms;  // the full text, then the shorter ones
+    std::vector<vtkTextActor*> actors;
+    PxBox area;
+  };
+
   void rebuild_actors();
   void layout();
+  size_t place_title(Frame& f, size_t ti, std::vector<PxBox>& fixed);
+  void fit_camera(Frame& f) const;
+  PxObstacles obstacles(const Frame& f) const;
+  size_t panel_title(const Frame& f, size_t i, size_t ti, PxBox& area, std::vector<PxBox>& fixed);
+  size_t panel_labels(const Frame& f, size_t i, size_t ti, PanelLabels& out);
+  void place(const Frame& f, const PanelLabels& pl, const PxObstacles& obs, std::vector<PxBox>& taken,
+             vtkPoints* lines, vtkCellArray* cells);
+  std::array<int, 4> measure(vtkTextActor* t, int dpi) const {
+    int bb[4] = {0, 0, 0, 0};
+    vtkTextRenderer::GetInstance()->GetBoundingBox(t->GetTextProperty(), t->GetInput(), bb, dpi);
+    return {bb[0], bb[1], bb[2], bb[3]};
+  }
+  void put(vtkTextActor* t, double x0, double y0, int dpi) const {
+    const auto bb = measure(t, dpi);
+    t->SetPosition(std::round(x0) - bb[0], std::round(y0) - bb[2]);
+  }
   vtkTextActor* text(size_t i) {
     while (texts.size() <= i) {
       texts.push_back(vtkSmartPointer<vtkTextActor>::New());
@@ -221,148 +255,199 @@ void KneeView::Impl::rebuild_actors() {
   }
 }
 
-void KneeView::Impl::layout() {
-  int* sz = renderer->GetSize();
-  const int w = sz[0], h = sz[1];
-  if (w <= 0 || h <= 0 || panels.empty()) return;
-  if (!dirty && w == laid_w && h == laid_h) return;
-  dirty = false;
-  laid_w = w, laid_h = h;
-  const double fs = options.font_scale;
-  const int dpi = renderer->GetRenderWindow() ? renderer->GetRenderWindow()->GetDPI() : 72;
-  vtkTextRenderer* tr = vtkTextRenderer::GetInstance();
-  auto measure = [&](vtkTextActor* t) {
-    int bb[4] = {0, 0, 0, 0};
-    tr->GetBoundingBox(t->GetTextProperty(), t->GetInput(), bb, dpi);
-    return std::array<int, 4>{bb[0], bb[1], bb[2], bb[3]};
-  };
-  auto put = [&](vtkTextActor* t, double x0, double y0) {
-    const auto bb = measure(t);
-    t->SetPosition(std::round(x0) - bb[0], std::round(y0) - bb[2]);
-  };
-
-  // Titles: the state line top-left, then each panel's name.
-  size_t ti = 0;
+// The state line at the top left, shortened (caption, then omega dropped)
+// until it fits the width, else hidden.
+size_t KneeView::Impl::place_title(Frame& f, size_t ti, std::vector<PxBox>& fixed) {
   char line[160];
-  std::snprintf(line, sizeof line, "θ = %.1f°    ω = %.2f rad/s", rad_to_deg(input.theta), input.omega);
-  std::string head = line;
-  if (!input.caption.empty()) head += "    " + input.caption;
+  std::snprintf(line, sizeof line, "θ = %.1f°", rad_to_deg(input.theta));
+  std::string theta = line;
+  std::snprintf(line, sizeof line, "    ω = %.2f rad/s", input.omega);
+  std::vector<std::string> forms = {theta + line, theta};
+  if (!input.caption.empty()) forms.insert(forms.begin(), theta + line + "    " + input.caption);
   vtkTextActor* title = text(ti++);
-  title->SetInput(printable(head).c_str());
-  style(title->GetTextProperty(), std::max(16, static_cast<int>(std::lround(24 * fs))), kText, true);
-  const double pad_px = std::round(12 * fs);
-  const auto tb = measure(title);
-  const double title_h = tb[3] - tb[2];
-  put(title, pad_px, h - pad_px - title_h);
-  std::vector<PxBox> fixed = {{pad_px, h - pad_px - title_h, pad_px + (tb[1] - tb[0]), h - pad_px}};
-  const int panel_font = std::max(14, static_cast<int>(std::lround(20 * fs)));
-  const double band = pad_px + title_h + pad_px + 1.3 * panel_font + pad_px;  // px above the drawing
+  style(title->GetTextProperty(), std::max(16, static_cast<int>(std::lround(24 * f.fs))), kText, true);
+  f.pad = std::round(12 * f.fs);
+  double title_h = 0;
+  title->SetVisibility(false);
+  for (const std::string& form : forms) {
+    title->SetInput(printable(form).c_str());
+    const auto tb = measure(title, f.dpi);
+    if (tb[1] - tb[0] > f.w - 2 * f.pad) continue;
+    title_h = tb[3] - tb[2];
+    put(title, f.pad, f.h - f.pad - title_h, f.dpi);
+    fixed.push_back({f.pad, f.h - f.pad - title_h, f.pad + (tb[1] - tb[0]), f.h - f.pad});
+    titles.push_back({form, {fixed.back().x0, fixed.back().y0, fixed.back().x1, fixed.back().y1}, true});
+    title->SetVisibility(true);
+    break;
+  }
+  f.panel_font = std::max(12, static_cast<int>(std::lround(20 * f.fs)));
+  f.band = f.pad + title_h + f.pad + 1.3 * f.panel_font + f.pad;
+  return ti;
+}
 
-  // Camera: the panels' fixed frames (plus margins) fit below the titles.
+// Camera: the panels' fixed frames (plus margins) fit below the titles.
+void KneeView::Impl::fit_camera(Frame& f) const {
   V2 lo(1e9, 1e9), hi(-1e9, -1e9);
   for (size_t i = 0; i < panels.size(); ++i) {
     lo = lo.cwiseMin(panels[i].lo + V2(offsets[i] - kMargin, -kMargin));
     hi = hi.cwiseMax(panels[i].hi + V2(offsets[i] + kMargin, kMargin));
   }
-  const double aw = w - 2 * pad_px, ah = h - band - pad_px;
-  const double s = std::max(1e-3, std::min(aw / (hi.x() - lo.x()), ah / (hi.y() - lo.y())));  // px per mm
-  const V2 area_c(0.5 * w, pad_px + 0.5 * ah), world_c = 0.5 * (lo + hi);
-  const V2 focal = world_c - (area_c - V2(0.5 * w, 0.5 * h)) / s;
+  const double aw = f.w - 2 * f.pad, ah = f.h - f.band - f.pad;
+  f.s = std::max(1e-3, std::min(aw / (hi.x() - lo.x()), ah / (hi.y() - lo.y())));
+  const V2 area_c(0.5 * f.w, f.pad + 0.5 * ah), world_c = 0.5 * (lo + hi);
+  f.focal = world_c - (area_c - V2(0.5 * f.w, 0.5 * f.h)) / f.s;
   vtkCamera* cam = renderer->GetActiveCamera();
   cam->ParallelProjectionOn();
-  cam->SetFocalPoint(focal.x(), focal.y(), 0);
-  cam->SetPosition(focal.x(), focal.y(), 100);
+  cam->SetFocalPoint(f.focal.x(), f.focal.y(), 0);
+  cam->SetPosition(f.focal.x(), f.focal.y(), 100);
   cam->SetViewUp(0, 1, 0);
-  cam->SetParallelScale(0.5 * h / s);
+  cam->SetParallelScale(0.5 * f.h / f.s);
   cam->SetClippingRange(50, 150);
-  auto px = [&](const V2& wpt) { return V2((wpt.x() - focal.x()) * s + 0.5 * w, (wpt.y() - focal.y()) * s + 0.5 * h); };
+}
 
-  // Obstacles: every drawn segment and filled polygon, in px.
+// Every drawn segment and filled polygon, in px.
+PxObstacles KneeView::Impl::obstacles(const Frame& f) const {
   PxObstacles obs;
   for (const Item& it : items) {
     Pts2 q;
-    for (const V2& p : it.pts) q.push_back(px(p + V2(offsets[it.panel], 0)));
+    for (const V2& p : it.pts) q.push_back(f.px(p + V2(offsets[it.panel], 0)));
     for (size_t k = 1; k < q.size(); ++k) obs.segments.push_back({q[k - 1], q[k]});
     if (it.width == 0) {
       if (q.size() > 2) obs.segments.push_back({q.back(), q.front()});
       obs.polygons.push_back(q);
     }
   }
+  return obs;
+}
 
-  // Each panel: its title centred over its frame, its labels inside its column.
-  const int label_font = std::max(13, static_cast<int>(std::lround(17 * fs)));  // readable at 100 %
-  std::vector<vtkSmartPointer<vtkTextActor>> label_actors;
-  std::vector<std::string> label_texts;
-  std::vector<LabelRequest> requests;
-  std::vector<PxBox> areas;
-  std::vector<int> owner;
-  for (size_t i = 0; i < panels.size(); ++i) {
-    const KneePanel& p = panels[i];
-    const double cx0 = px(p.lo + V2(offsets[i] - kMargin, 0)).x(), cx1 = px(p.hi + V2(offsets[i] + kMargin, 0)).x();
-    const double gap = 0.5 * kPanelGap * s;
-    const PxBox area{i == 0 ? pad_px : cx0 - gap, pad_px, i + 1 == panels.size() ? w - pad_px : cx1 + gap,
-                     h - band + 1.3 * panel_font + pad_px};
-    vtkTextActor* pt = text(ti++);
-    pt->SetInput(printable(p.title).c_str());
-    style(pt->GetTextProperty(), panel_font, kText, true);
-    const auto pb = measure(pt);
-    const double pw = pb[1] - pb[0], ph = pb[3] - pb[2];
-    const double x0 = std::clamp(0.5 * (cx0 + cx1) - 0.5 * pw, area.x0, std::max(area.x0, area.x1 - pw));
-    const double y0 = h - band + pad_px;
-    put(pt, x0, y0);
-    fixed.push_back({x0, y0, x0 + pw, y0 + ph});
-    for (const LabelSpec& l : p.labels) {
-      vtkTextActor* t = text(ti++);
-      t->SetInput(printable(l.text).c_str());
-      style(t->GetTextProperty(), label_font, l.color, false);
-      const auto b = measure(t);
-      requests.push_back({px(l.anchor + V2(offsets[i], 0)), double(b[1] - b[0]), double(b[3] - b[2])});
-      label_actors.push_back(t);
-      label_texts.push_back(l.text);
-      owner.push_back(static_cast<int>(i));
+// Panel i's title centred over its column (area): the full title, else the
+// part before ':' ("Model 3"), at a smaller font if need be, never wider
+// than the column (two titles never meet).
+size_t KneeView::Impl::panel_title(const Frame& f, size_t i, size_t ti, PxBox& area, std::vector<PxBox>& fixed) {
+  const KneePanel& p = panels[i];
+  const double cx0 = f.px(p.lo + V2(offsets[i] - kMargin, 0)).x(), cx1 = f.px(p.hi + V2(offsets[i] + kMargin, 0)).x();
+  const double gap = 0.5 * kPanelGap * f.s;
+  area = {i == 0 ? f.pad : cx0 - gap, f.pad, i + 1 == panels.size() ? f.w - f.pad : cx1 + gap,
+          f.h - f.band + 1.3 * f.panel_font + f.pad};
+  vtkTextActor* pt = text(ti++);
+  pt->SetVisibility(false);
+  const std::string shorter = p.title.substr(0, p.title.find(':'));
+  for (const std::string& form : {p.title, shorter})
+    for (int font = f.panel_font; font >= std::max(10, f.panel_font * 2 / 3); font -= 2) {
+      pt->SetInput(printable(form).c_str());
+      style(pt->GetTextProperty(), font, kText, true);
+      const auto pb = measure(pt, f.dpi);
+      const double pw = pb[1] - pb[0], ph = pb[3] - pb[2];
+      if (pw > area.x1 - area.x0 - 4) continue;
+      const double x0 = std::clamp(0.5 * (cx0 + cx1) - 0.5 * pw, area.x0, area.x1 - pw);
+      const double y0 = f.h - f.band + f.pad;
+      put(pt, x0, y0, f.dpi);
+      fixed.push_back({x0, y0, x0 + pw, y0 + ph});
+      titles.push_back({form, {x0, y0, x0 + pw, y0 + ph}, true});
+      pt->SetVisibility(true);
+      return ti;
     }
-    areas.push_back(area);
+  return ti;
+}
+
+// The label requests of panel i, each with its shorter forms measured.
+size_t KneeView::Impl::panel_labels(const Frame& f, size_t i, size_t ti, PanelLabels& out) {
+  const int label_font = std::max(11, static_cast<int>(std::lround(17 * f.fs)));
+  for (const LabelSpec& l : panels[i].labels) {
+    vtkTextActor* t = text(ti++);
+    style(t->GetTextProperty(), label_font, l.color, false);
+    std::vector<std::string> forms = {l.text};
+    if (!l.short_text.empty()) forms.push_back(l.short_text);
+    if (const size_t eq = forms.back().find(" = "); eq != std::string::npos) forms.push_back(forms.back().substr(0, eq));
+    LabelRequest r;
+    r.anchor = f.px(l.anchor + V2(offsets[i], 0));
+    for (size_t k = 0; k < forms.size(); ++k) {
+      t->SetInput(printable(forms[k]).c_str());
+      const auto b = measure(t, f.dpi);
+      if (k == 0) r.width = b[1] - b[0], r.height = b[3] - b[2];
+      else r.shorter.emplace_back(b[1] - b[0], b[3] - b[2]);
+    }
+    out.requests.push_back(r);
+    out.forms.push_back(forms);
+    out.actors.push_back(t);
+  }
+  return ti;
+}
+
+void KneeView::Impl::place(const Frame& f, const PanelLabels& pl, const PxObstacles& obs, std::vector<PxBox>& taken,
+                           vtkPoints* lines, vtkCellArray* cells) {
+  const auto result = place_labels(pl.requests, obs, pl.area, std::round(3 * f.fs), taken);
+  for (size_t j = 0; j < result.size(); ++j) {
+    const LabelPlacement& p = result[j];
+    vtkTextActor* t = pl.actors[j];
+    t->SetVisibility(!p.hidden);
+    if (p.hidden) continue;
+    t->SetInput(printable(pl.forms[j][p.form]).c_str());
+    put(t, p.box.x0, p.box.y0, f.dpi);
+    taken.push_back(p.box);
+    placed.push_back({pl.forms[j][p.form], {p.box.x0, p.box.y0, p.box.x1, p.box.y1}, p.clean});
+    if (!p.leader) continue;
+    // The leader from the anchor to the box, in world coordinates.
+    const V2 wa = f.world(pl.requests[j].anchor), wb = f.world(nearest_on_box(p.box, pl.requests[j].anchor));
+    const vtkIdType ids[2] = {lines->InsertNextPoint(wa.x(), wa.y(), 3.0), lines->InsertNextPoint(wb.x(), wb.y(), 3.0)};
+    cells->InsertNextCell(2, ids);
+  }
+}
+
+void KneeView::Impl::layout() {
+  int* sz = renderer->GetSize();
+  Frame f;
+  f.w = sz[0], f.h = sz[1];
+  if (f.w <= 0 || f.h <= 0 || panels.empty()) return;
+  if (!dirty && f.w == laid_w && f.h == laid_h) return;
+  dirty = false;
+  laid_w = f.w, laid_h = f.h;
+  // Small views: the text shrinks with the view (at most to 0.6 of the
+  // font scale asked), so that the labels find room at 600 px and below.
+  f.fs = options.font_scale * std::clamp(std::min(f.w / 900.0, f.h / 600.0), 0.6, 1.0);
+  f.dpi = renderer->GetRenderWindow() ? renderer->GetRenderWindow()->GetDPI() : 72;
+  titles.clear();
+  placed.clear();
+  std::vector<PxBox> fixed;
+  size_t ti = place_title(f, 0, fixed);
+  fit_camera(f);
+  const PxObstacles obs = obstacles(f);
+  std::vector<PanelLabels> labels(panels.size());
+  for (size_t i = 0; i < panels.size(); ++i) {
+    ti = panel_title(f, i, ti, labels[i].area, fixed);
+    ti = panel_labels(f, i, ti, labels[i]);
   }
   for (size_t k = ti; k < texts.size(); ++k) texts[k]->SetVisibility(false);
-  for (size_t k = 0; k < ti; ++k) texts[k]->SetVisibility(true);
-
   // Place panel by panel (each in its column), the fixed titles first.
-  placed.clear();
   auto lines = vtkSmartPointer<vtkPoints>::New();
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   std::vector<PxBox> taken = fixed;
-  for (size_t i = 0; i < panels.size(); ++i) {
-    std::vector<LabelRequest> req;
-    std::vector<size_t> idx;
-    for (size_t k = 0; k < requests.size(); ++k)
-      if (owner[k] == static_cast<int>(i)) req.push_back(requests[k]), idx.push_back(k);
-    const auto pl = place_labels(req, obs, areas[i], std::round(3 * fs), taken);
-    for (size_t j = 0; j < pl.size(); ++j) {
-      const LabelPlacement& p = pl[j];
-      put(label_actors[idx[j]], p.box.x0, p.box.y0);
-      taken.push_back(p.box);
-      placed.push_back({label_texts[idx[j]], {p.box.x0, p.box.y0, p.box.x1, p.box.y1}, p.clean});
-      if (p.leader) {
-        // The leader from the anchor to the box, in world coordinates.
-        const V2 a = req[j].anchor, b = nearest_on_box(p.box, a);
-        const V2 wa = focal + (a - V2(0.5 * w, 0.5 * h)) / s, wb = focal + (b - V2(0.5 * w, 0.5 * h)) / s;
-        const vtkIdType id0 = lines->InsertNextPoint(wa.x(), wa.y(), 3.0);
-        const vtkIdType id1 = lines->InsertNextPoint(wb.x(), wb.y(), 3.0);
-        const vtkIdType ids[2] = {id0, id1};
-        cells->InsertNextCell(2, ids);
-      }
-    }
-  }
+  for (const PanelLabels& pl : labels) place(f, pl, obs, taken, lines, cells);
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->SetPoints(lines);
   pd->SetLines(cells);
   vtkPolyDataMapper::SafeDownCast(leaders->GetMapper())->SetInputData(pd);
-  leaders->GetProperty()->SetLineWidth(static_cast<float>(std::max(1.0, 1.2 * fs)));
+  leaders->GetProperty()->SetLineWidth(static_cast<float>(std::max(1.0, 1.2 * f.fs)));
   // Slides: lighten the dark ink after every restyle (idempotent).
   if (options.dark_background) apply_dark_background(renderer);
 }
 
 std::vector<KneeLabelBox> KneeView::labels() const { return impl_->placed; }
+
+std::vector<state::LabelBox> KneeView::label_boxes() const {
+  std::vector<state::LabelBox> out;
+  vtkRenderer* r = impl_->renderer;
+  if (!r->GetRenderWindow()) return out;
+  const int* org = r->GetOrigin();
+  const int win_h = r->GetRenderWindow()->GetSize()[1];
+  for (const auto* list : {&impl_->titles, &impl_->placed})
+    for (const KneeLabelBox& l : *list) {
+      const auto& b = l.box;
+      out.push_back({l.text, org[0] + b[0], win_h - (org[1] + b[3]), b[2] - b[0], b[3] - b[1], state::LabelLayer::Knee,
+                     false});
+    }
+  return out;
+}
 
 std::vector<std::array<double, 3>> KneeView::drawn_points(int panel, const std::string& name) const {
   std::vector<std::array<double, 3>> out;

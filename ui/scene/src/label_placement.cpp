@@ -61,72 +61,94 @@ struct Placed {
   bool has_leader = false;
 };
 
-// Cost of a candidate: 10 per hard conflict (outside the area, on the
-// drawing, on a label or a leader line), 1 per drawn segment its own leader
-// line crosses (readable, but worse). Below 10: clean.
-int conflicts(const PxBox& b, const Eigen::Vector2d& anchor, bool leader, const PxObstacles& obs,
-              const std::vector<Placed>& placed, const PxBox& area, double pad) {
+constexpr int kRejected = std::numeric_limits<int>::max();
+
+// Drawn segments that the leader line from the anchor to the box properly
+// crosses (readable, but worse), at most 9.
+int leader_crossings(const PxBox& b, const Eigen::Vector2d& anchor, const PxObstacles& obs) {
+  const Eigen::Vector2d tip = nearest_on_box(b, anchor), u = (tip - anchor).normalized();
+  const Eigen::Vector2d from = anchor + 6.0 * u;  // the anchor itself sits on the drawing
+  const PxBox thin{std::min(from.x(), tip.x()), std::min(from.y(), tip.y()), std::max(from.x(), tip.x()),
+                   std::max(from.y(), tip.y())};
+  auto side = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
+    return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
+  };
   int n = 0;
-  if (leader) {
-    const Eigen::Vector2d tip = nearest_on_box(b, anchor), u = (tip - anchor).normalized();
-    const Eigen::Vector2d from = anchor + 6.0 * u;  // the anchor itself sits on the drawing
-    const PxBox thin{std::min(from.x(), tip.x()), std::min(from.y(), tip.y()), std::max(from.x(), tip.x()),
-                     std::max(from.y(), tip.y())};
-    for (const auto& s : obs.segments) {
-      const PxBox sb{std::min(s.first.x(), s.second.x()), std::min(s.first.y(), s.second.y()),
-                     std::max(s.first.x(), s.second.x()), std::max(s.first.y(), s.second.y())};
-      if (!sb.grown(1).overlaps(thin.grown(1))) continue;
-      // Proper crossing of from-tip and the segment.
-      auto side = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
-        return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
-      };
-      if (side(from, tip, s.first) * side(from, tip, s.second) < 0 &&
-          side(s.first, s.second, from) * side(s.first, s.second, tip) < 0)
-        ++n;
-    }
-    n = std::min(n, 9);
+  for (const auto& s : obs.segments) {
+    const PxBox sb{std::min(s.first.x(), s.second.x()), std::min(s.first.y(), s.second.y()),
+                   std::max(s.first.x(), s.second.x()), std::max(s.first.y(), s.second.y())};
+    if (!sb.grown(1).overlaps(thin.grown(1))) continue;
+    if (side(from, tip, s.first) * side(from, tip, s.second) < 0 &&
+        side(s.first, s.second, from) * side(s.first, s.second, tip) < 0)
+      ++n;
   }
+  return std::min(n, 9);
+}
+
+// Cost of a candidate: kRejected outside the area, on a placed label or
+// crossing a leader line (either way); else 20 on the drawing plus the
+// drawn segments its leader crosses. Below 10: clean.
+int cost(const PxBox& b, const Eigen::Vector2d& anchor, bool leader, const PxObstacles& obs,
+         const std::vector<Placed>& placed, const PxBox& area, double pad) {
+  if (!b.inside(area)) return kRejected;
   const PxBox g = b.grown(pad);
-  if (b.x0 < area.x0 || b.y0 < area.y0 || b.x1 > area.x1 || b.y1 > area.y1) n += 40;
-  if (obs.hits(g)) n += 20;
   const Eigen::Vector2d tip = nearest_on_box(b, anchor);
   for (const Placed& p : placed) {
-    if (g.overlaps(p.box)) n += 30;
-    if (p.has_leader && segment_hits_box(p.leader.first, p.leader.second, g)) n += 10;
-    if (leader && segment_hits_box(anchor, tip, p.box.grown(1))) n += 10;
+    if (g.overlaps(p.box)) return kRejected;
+    if (p.has_leader && segment_hits_box(p.leader.first, p.leader.second, g)) return kRejected;
+    if (leader && segment_hits_box(anchor, tip, p.box.grown(1))) return kRejected;
   }
+  int n = leader ? leader_crossings(b, anchor, obs) : 0;
+  if (obs.hits(g)) n += 20;
   return n;
+}
+
+// The best candidate of one box size around the anchor; best_n = kRejected if none.
+LabelPlacement search(const Eigen::Vector2d& anchor, double w, double h, const PxObstacles& obs,
+                      const std::vector<Placed>& placed, const PxBox& area, double pad, int& best_n) {
+  constexpr double kDist[] = {3, 8, 14, 22, 32, 44, 58, 75, 95, 120, 150, 185, 225, 270};
+  constexpr double kLeaderFrom = 20;  // px: nearer labels need no leader line
+  constexpr int kDirs = 16;
+  LabelPlacement best;
+  best_n = kRejected;
+  for (double d : kDist) {
+    for (int k = 0; k < kDirs && best_n > 0; ++k) {
+      // Directions from the right, alternating up and down.
+      const double a = (k % 2 ? -1 : 1) * ((k + 1) / 2) * 2 * M_PI / kDirs;
+      const double cx = anchor.x() + std::cos(a) * (d + 0.5 * w), cy = anchor.y() + std::sin(a) * (d + 0.5 * h);
+      const PxBox b{cx - 0.5 * w, cy - 0.5 * h, cx + 0.5 * w, cy + 0.5 * h};
+      const bool leader = d >= kLeaderFrom;
+      const int n = cost(b, anchor, leader, obs, placed, area, pad);
+      if (n < best_n) best_n = n, best = {b, leader, n < 10, 0, false};
+    }
+    // Near with a leader that crosses a line or two beats far away.
+    if (best_n == 0 || (best_n < 10 && d >= 44)) break;
+  }
+  return best;
 }
 
 }  // namespace
 
 std::vector<LabelPlacement> place_labels(const std::vector<LabelRequest>& requests, const PxObstacles& obstacles,
                                          const PxBox& area, double pad, const std::vector<PxBox>& fixed) {
-  constexpr double kDist[] = {3, 8, 14, 22, 32, 44, 58, 75, 95, 120, 150, 185, 225, 270};
-  constexpr double kLeaderFrom = 20;  // px: nearer labels need no leader line
-  constexpr int kDirs = 16;
   std::vector<Placed> placed;
   for (const PxBox& f : fixed) placed.push_back({f, {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()}, false});
   std::vector<LabelPlacement> out;
   for (const LabelRequest& r : requests) {
-    LabelPlacement best;
-    int best_n = std::numeric_limits<int>::max();
-    for (double d : kDist) {
-      for (int k = 0; k < kDirs && best_n > 0; ++k) {
-        // Directions from the right, alternating up and down.
-        const double a = (k % 2 ? -1 : 1) * ((k + 1) / 2) * 2 * M_PI / kDirs;
-        const double c = std::cos(a), s = std::sin(a);
-        const double cx = r.anchor.x() + c * (d + 0.5 * r.width), cy = r.anchor.y() + s * (d + 0.5 * r.height);
-        const PxBox b{cx - 0.5 * r.width, cy - 0.5 * r.height, cx + 0.5 * r.width, cy + 0.5 * r.height};
-        const bool leader = d >= kLeaderFrom;
-        const int n = conflicts(b, r.anchor, leader, obstacles, placed, area, pad);
-        if (n < best_n) best_n = n, best = {b, leader, n < 10};
-      }
-      // Near with a leader that crosses a line or two beats far away.
-      if (best_n == 0 || (best_n < 10 && d >= 44)) break;
+    int best_n = kRejected;
+    LabelPlacement best = search(r.anchor, r.width, r.height, obstacles, placed, area, pad, best_n);
+    for (size_t k = 0; k < r.shorter.size() && best_n >= 10; ++k) {
+      int n = kRejected;
+      LabelPlacement p = search(r.anchor, r.shorter[k].x(), r.shorter[k].y(), obstacles, placed, area, pad, n);
+      // A shorter form wins when it is clean, or when the full one found no place at all.
+      if (n < 10 || (best_n == kRejected && n < kRejected)) best = p, best.form = static_cast<int>(k) + 1, best_n = n;
     }
-    Placed p{best.box, {r.anchor, nearest_on_box(best.box, r.anchor)}, best.leader};
-    placed.push_back(p);
+    if (best_n == kRejected) {
+      best = {};
+      best.hidden = true, best.clean = false;
+    } else {
+      placed.push_back({best.box, {r.anchor, nearest_on_box(best.box, r.anchor)}, best.leader});
+    }
     out.push_back(best);
   }
   return out;

@@ -12,6 +12,11 @@ class vtkProp;
 
 namespace kneering::scene::detail {
 
+struct OverlayLine;
+// The overlay's lines (theta, material, section, knee, X_e, M_t, status),
+// drawn and dropped by priority by SceneLabels.
+std::vector<OverlayLine> overlay_lines(const SceneInput& in, const SceneOptions& opt);
+
 using Props = std::vector<vtkSmartPointer<vtkProp>>;
 
 // Placement of the knee's sagittal plane in the thigh frame: X = R (mm), the
@@ -33,8 +38,7 @@ Props build_knee(const SceneInput& in, double font_scale);
 Props build_axes(const SceneInput& in, double font_scale);
 // A 50 mm scale bar along thigh axis `axis` (0 = X, 1 = Y), below the ring.
 Props build_scale_bar(const SceneInput& in, double font_scale, int axis);
-// Text overlay (theta, material, section, knee, X_e, M_t, status) if
-// opt.show_overlay, and the colour bar whenever there is a field.
+// The colour bar whenever there is a field.
 Props build_overlay(const SceneInput& in, const SceneOptions& opt, const FieldValues* field,
                     double font_scale);
 

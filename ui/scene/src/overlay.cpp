@@ -15,6 +15,8 @@
 #include "kneering/knee/knee_kinematics.hpp"
 #include "kneering/common/units.hpp"
 #include "layers.hpp"
+#include "scene_labels.hpp"
+#include "unicode_text.hpp"
 #include "vtk_helpers.hpp"
 
 namespace kneering::scene::detail {
@@ -73,45 +75,45 @@ Props build_scale_bar(const SceneInput& in, double font_scale, int axis) {
   return props;
 }
 
-Props build_overlay(const SceneInput& in, const SceneOptions& opt, const FieldValues* field,
+std::vector<OverlayLine> overlay_lines(const SceneInput& in, const SceneOptions& opt) {
+  const RingDesign& d = in.design;
+  const RingSolution& r = in.ring;
+  auto fmt = [](const char* f, auto... v) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, f, v...);
+    return std::string(buf);
+  };
+  const std::string drawn =
+      opt.thickness_exaggeration != 1.0 ? ", drawn x" + std::to_string(std::lround(opt.thickness_exaggeration)) : "";
+  const double r_mm = m_to_mm(LegBody{}.r0) +
+                      (in.knee_model == KneeModel::RollingSliding ? m_to_mm(model3_h(in.theta, d.knee_geometry.a)) : 0.0);
+  // No "-0.000": a value that rounds to zero is shown as +0.
+  auto nz = [](double v, int decimals) { return std::abs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v; };
+  // In reading order; the priority (0 kept longest) decides what a small view drops.
+  return {
+      {unicode_label(fmt("theta = %.1f deg", rad_to_deg(in.theta))), 0},
+      {fmt(have_unicode_font() ? "material %s  (E %.4g GPa, ν %.3g)" : "material %s  (E %.4g GPa, nu %.3g)", d.material.name.c_str(), d.material.E * 1e-9, d.material.nu), 5},
+      {fmt("b/h = %.3g  (b %.3g mm, h %.3g mm%s), R %.4g mm", d.b / d.h, m_to_mm(d.b), m_to_mm(d.h), drawn.c_str(),
+           m_to_mm(d.R)),
+       4},
+      {fmt("knee drawn: %s (mass centre at r = %.1f mm)", knee_name(in.knee_model).c_str(), r_mm), 6},
+      {fmt("ring on the %s knee, offsets %s", d.knee == KneeJoint::Bio ? "bio (Model 3)" : "pin",
+           std::string(to_string(d.offsets)).c_str()),
+       7},
+      {fmt("X_e = %+.4f mm   Y_e = %+.3f mm   Z_e = %+.3f mm", nz(m_to_mm(r.Xe), 4), nz(m_to_mm(r.Ye), 3), nz(m_to_mm(r.Ze), 3)), 1},
+      {unicode_label(fmt("M_t = %+.5g N mm   (M_t R / E I33 = %+.4g)", r.Mt * 1e3, r.Mt_norm)), 2},
+      {"solver: " + (in.status.empty() ? r.summary.BriefReport() : in.status), 3},
+      {"axes: X flexion axis, Y femur (e1), Z gravity (e2); knee plane at X = R", 8},
+  };
+}
+
+Props build_overlay(const SceneInput& /*in*/, const SceneOptions& /*opt*/, const FieldValues* field,
                     double font_scale) {
   Props props;
-  if (opt.show_overlay) {
-    const RingDesign& d = in.design;
-    const RingSolution& r = in.ring;
-    char text[1024];
-    std::snprintf(text, sizeof text,
-                  "theta = %.1f deg\n"
-                  "material %s  (E %.4g GPa, nu %.3g)\n"
-                  "b/h = %.3g  (b %.3g mm, h %.3g mm%s), R %.4g mm\n"
-                  "knee drawn: %s (mass centre at r = %.1f mm); ring on the %s knee, offsets %s\n"
-                  "X_e = %+.4f mm   Y_e = %+.3f mm   Z_e = %+.3f mm\n"
-                  "M_t = %+.5g N mm   (M_t R / E I33 = %+.4g)\n"
-                  "solver: %s\n"
-                  "axes: X flexion axis, Y femur (e1), Z gravity (e2); knee plane at X = R",
-                  rad_to_deg(in.theta), d.material.name.c_str(), d.material.E * 1e-9, d.material.nu, d.b / d.h,
-                  m_to_mm(d.b), m_to_mm(d.h),
-                  opt.thickness_exaggeration != 1.0 ? (", drawn x" + std::to_string(std::lround(opt.thickness_exaggeration))).c_str() : "",
-                  m_to_mm(d.R), knee_name(in.knee_model).c_str(),
-                  m_to_mm(LegBody{}.r0) + (in.knee_model == KneeModel::RollingSliding ? m_to_mm(model3_h(in.theta, d.knee_geometry.a)) : 0.0),
-                  d.knee == KneeJoint::Bio ? "bio (Model 3)" : "pin",
-                  std::string(to_string(d.offsets)).c_str(), m_to_mm(r.Xe), m_to_mm(r.Ye), m_to_mm(r.Ze),
-                  r.Mt * 1e3, r.Mt_norm,
-                  in.status.empty() ? r.summary.BriefReport().c_str() : in.status.c_str());
-    auto t = vtkSmartPointer<vtkTextActor>::New();
-    t->SetInput(text);
-    style_text(t->GetTextProperty(), static_cast<int>(std::lround(17 * font_scale)));
-    t->GetTextProperty()->SetLineSpacing(1.15);
-    t->GetTextProperty()->SetVerticalJustificationToTop();
-    t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    t->SetPosition(0.012, 0.985);
-    props.push_back(t);
-  }
-
   if (field) {
     auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
     bar->SetLookupTable(field_colors(*field));
-    bar->SetTitle(field->title.c_str());
+    bar->SetTitle(unicode_label(field->title).c_str());
     bar->SetNumberOfLabels(5);
     // Whole numbers from 100 up ("1451", not "1.45e+03"), else three digits.
     bar->SetLabelFormat(std::max(std::abs(field->lo), std::abs(field->hi)) >= 100 ? "%-6.0f" : "%-#6.3g");
@@ -120,6 +122,7 @@ Props build_overlay(const SceneInput& in, const SceneOptions& opt, const FieldVa
     style_text(bar->GetTitleTextProperty(), static_cast<int>(std::lround(16 * font_scale)));
     style_text(bar->GetLabelTextProperty(), static_cast<int>(std::lround(15 * font_scale)));
     bar->GetTitleTextProperty()->SetBold(false);
+    use_unicode_font(bar->GetTitleTextProperty());
     bar->GetLabelTextProperty()->SetItalic(false);
     bar->GetTitleTextProperty()->SetItalic(false);
     bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();

@@ -16,12 +16,20 @@
 #include <vtkProp.h>
 #include <vtkRenderer.h>
 
+#include <vtkCellArray.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 
 #include "kneering/common/errors.hpp"
+#include "kneering/scene/image_style.hpp"
 #include "layers.hpp"
+#include "scene_labels.hpp"
 #include "vtk_helpers.hpp"
 
 namespace kneering::scene {
@@ -59,75 +67,117 @@ void visible_bounds(vtkRenderer* ren, double b[6]) {
   }
 }
 
+// An actor's line cells as segments; its larger polygons (the condyle, the
+// plateau) as filled polygons; a surface mesh (foot, arrow, sphere) as its
+// projected bounding box when small on screen, else as its cells' edges.
+void add_obstacles(vtkActor* a, const std::function<Eigen::Vector2d(const double*)>& to_px,
+                   detail::PxObstacles& obs) {
+  if (!a || !a->GetVisibility() || !a->GetMapper() || a->GetProperty()->GetOpacity() < 0.5) return;
+  auto* pd = vtkPolyData::SafeDownCast(a->GetMapper()->GetInputDataObject(0, 0));
+  if (!pd || pd->GetNumberOfPoints() == 0) return;
+  std::vector<Eigen::Vector2d> px(pd->GetNumberOfPoints());
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e30), hi = -lo;
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i) {
+    px[i] = to_px(pd->GetPoint(i));
+    lo = lo.cwiseMin(px[i]), hi = hi.cwiseMax(px[i]);
+  }
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  auto lines = pd->GetLines();
+  for (lines->InitTraversal(); lines->GetNextCell(n, ids);)
+    for (vtkIdType k = 1; k < n; ++k) obs.segments.push_back({px[ids[k - 1]], px[ids[k]]});
+  auto polys = pd->GetPolys();
+  if (polys->GetNumberOfCells() == 0) return;
+  if (polys->GetNumberOfCells() <= 4) {  // outlines drawn filled
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids);) {
+      if (n < 4) continue;
+      std::vector<Eigen::Vector2d> poly;
+      for (vtkIdType k = 0; k < n; ++k) poly.push_back(px[ids[k]]);
+      obs.polygons.push_back(poly);
+    }
+    return;
+  }
+  const Eigen::Vector2d size = hi - lo;
+  if (size.x() * size.y() < 2500) {
+    obs.polygons.push_back({lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}});
+    obs.segments.push_back({lo, hi});
+    return;
+  }
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+    for (vtkIdType k = 0; k < n; ++k) obs.segments.push_back({px[ids[k]], px[ids[(k + 1) % n]]});
+}
+
 }  // namespace
 
 struct Scene::Impl {
   vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
   vtkSmartPointer<vtkActor> strip;
   vtkSmartPointer<vtkProp> thigh_label;
-  vtkSmartPointer<vtkBillboardTextActor3D> calf_label;
   vtkSmartPointer<vtkScalarBarActor> color_bar;
   vtkSmartPointer<vtkCallbackCommand> before_render = vtkSmartPointer<vtkCallbackCommand>::New();
   vtkSmartPointer<vtkCellPicker> picker = vtkSmartPointer<vtkCellPicker>::New();
+  detail::SceneLabels labels{renderer};
   std::vector<RodSample> shape;
   bool camera_placed = false;
   bool thigh_label_visible = true;  // false in the side view (set_camera)
+  bool dark = false;                // set_dark_background
   // The props in the renderer, per layer, in drawing order. update() keeps
   // them and their GPU resources (shaders, buffers, text textures) and only
   // changes their data (detail::sync_props): a new actor per frame made the
   // first render after each update ~60 ms on llvmpipe.
   detail::Props ring, knee, axes, scale_bar, overlay;
+  std::vector<detail::OverlayLine> overlay_lines;
+  int overlay_font = 17;
   // The scale bar lies across the view: rebuilt by set_camera.
   std::optional<SceneInput> scale_input;
   double font_scale = 1;
   int scale_axis = 0;
   // Re-adds every layer's props in drawing order (translucent props are drawn
-  // in this order: there is no depth peeling).
+  // in this order: there is no depth peeling). The anchored labels are not
+  // drawn themselves: SceneLabels draws their text where it has room.
   void relink() {
     renderer->RemoveAllViewProps();
     for (const detail::Props* layer : {&ring, &knee, &axes, &scale_bar, &overlay})
-      for (const auto& p : *layer) renderer->AddViewProp(p);
+      for (const auto& p : *layer)
+        if (!vtkBillboardTextActor3D::SafeDownCast(p)) renderer->AddViewProp(p);
+    labels.attach();
   }
   // Syncs one layer with freshly built props; true when the renderer's list must be relinked.
   static bool sync(detail::Props& live, const detail::Props& fresh) { return detail::sync_props(live, fresh); }
-  // The calf-foot label is left-justified right of the foot, which a narrow
-  // view puts at its right edge: before each render, shift it left just
-  // enough that its box ends 6 px left of the colour bar (when their heights
-  // overlap) and 4 px inside the viewport (issue 11).
-  void place_calf_label() {
-    if (!calf_label || !calf_label->GetVisibility() || !renderer->GetRenderWindow()) return;
-    vtkTextRenderer* tren = vtkTextRenderer::GetInstance();
-    int bb[4];
-    const char* text = calf_label->GetInput();
-    if (!tren || !text ||
-        !tren->GetBoundingBox(calf_label->GetTextProperty(), text, bb, renderer->GetRenderWindow()->GetDPI()))
-      return;
-    const double* x = calf_label->GetPosition();
-    renderer->SetWorldPoint(x[0], x[1], x[2], 1.0);
-    renderer->WorldToDisplay();
-    double a[3];
-    renderer->GetDisplayPoint(a);
-    constexpr int kDy = 4;  // vertical display offset (make_label)
-    const double y0 = a[1] + kDy + bb[2], y1 = a[1] + kDy + bb[3];
-    const double* vp = renderer->GetViewport();
-    const int* win = renderer->GetRenderWindow()->GetSize();
-    double right = vp[2] * win[0] - 4;
-    if (color_bar && color_bar->GetVisibility()) {
-      const int* p0 = color_bar->GetPositionCoordinate()->GetComputedDisplayValue(renderer);
-      const int* p1 = color_bar->GetPosition2Coordinate()->GetComputedDisplayValue(renderer);
-      // The bar's title sits above its box (vtkScalarBarActor): count a line of it.
-      const double top = std::max(p0[1], p1[1]) + 2.5 * color_bar->GetTitleTextProperty()->GetFontSize();
-      if (y1 >= std::min(p0[1], p1[1]) && y0 <= top) right = std::min(right, std::min(p0[0], p1[0]) - 6.0);
+  // Hands the anchored labels, the overlay and the colour bar to SceneLabels.
+  void refresh_labels() {
+    std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> anchored;
+    for (const detail::Props* layer : {&ring, &knee, &axes, &scale_bar})
+      for (const auto& p : *layer)
+        if (auto* l = vtkBillboardTextActor3D::SafeDownCast(p)) anchored.emplace_back(l);
+    labels.set(std::move(anchored), overlay_lines, overlay_font, color_bar);
+  }
+  // What the labels must stay off, in display pixels: the ring's centreline,
+  // the knee's outlines and filled polygons, the axes and the scale bar.
+  detail::PxObstacles obstacles() {
+    detail::PxObstacles obs;
+    auto to_px = [&](const double* w) {
+      renderer->SetWorldPoint(w[0], w[1], w[2], 1.0);
+      renderer->WorldToDisplay();
+      double d[3];
+      renderer->GetDisplayPoint(d);
+      return Eigen::Vector2d(d[0], d[1]);
+    };
+    for (size_t i = 1; i < shape.size(); ++i) {
+      const Vec3 a = shape[i - 1].position * 1e3, b = shape[i].position * 1e3;
+      obs.segments.push_back({to_px(a.data()), to_px(b.data())});
     }
-    const int dx = static_cast<int>(std::floor(std::min(4.0, right - (a[0] + bb[1]))));
-    const int* now = calf_label->GetDisplayOffset();
-    if (now[0] != dx || now[1] != kDy) calf_label->SetDisplayOffset(dx, kDy);
+    for (const detail::Props* layer : {&ring, &knee, &scale_bar, &axes})
+      for (const auto& p : *layer)
+        if (p != strip) add_obstacles(vtkActor::SafeDownCast(p), to_px, obs);  // the strip: its centreline
+    return obs;
   }
   void place_scale_bar(int axis) {
     scale_axis = axis;
     detail::Props fresh;
     if (scale_input) fresh = detail::build_scale_bar(*scale_input, font_scale, axis);
     if (sync(scale_bar, fresh)) relink();
+    refresh_labels();
   }
 };
 
@@ -138,7 +188,8 @@ Scene::Scene() : impl_(std::make_unique<Impl>()) {
   impl_->picker->PickFromListOn();
   impl_->before_render->SetClientData(impl_.get());
   impl_->before_render->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-    static_cast<Impl*>(self)->place_calf_label();
+    auto* im = static_cast<Impl*>(self);
+    im->labels.layout(im->obstacles());
   });
   impl_->renderer->AddObserver(vtkCommand::StartEvent, impl_->before_render);
 }
@@ -178,6 +229,8 @@ void Scene::update(const SceneInput& in, const SceneOptions& opt) {
   relink |= Impl::sync(im.scale_bar, scale);
   relink |= Impl::sync(im.overlay, detail::build_overlay(in, opt, f, opt.font_scale));
   if (relink) im.relink();
+  im.overlay_lines = opt.show_overlay ? detail::overlay_lines(in, opt) : std::vector<detail::OverlayLine>{};
+  im.overlay_font = static_cast<int>(std::lround(17 * opt.font_scale));
 
   // The live counterparts of the layer's strip and thigh label (same index).
   auto live_of = [&](const vtkProp* p) -> vtkProp* {
@@ -187,15 +240,26 @@ void Scene::update(const SceneInput& in, const SceneOptions& opt) {
   };
   im.strip = vtkActor::SafeDownCast(ring.strip ? live_of(ring.strip) : nullptr);
   im.thigh_label = ring.thigh_label ? live_of(ring.thigh_label) : nullptr;
-  im.calf_label = vtkBillboardTextActor3D::SafeDownCast(ring.calf_label ? live_of(ring.calf_label) : nullptr);
   im.color_bar = nullptr;
   for (const auto& p : im.overlay)
     if (auto* bar = vtkScalarBarActor::SafeDownCast(p)) im.color_bar = bar;
   if (im.thigh_label) im.thigh_label->SetVisibility(im.thigh_label_visible);
   if (im.strip) im.picker->AddPickList(im.strip);
   im.shape = in.ring.shape;
+  im.refresh_labels();
+  if (im.dark) apply_dark_background(im.renderer);
   if (!impl_->camera_placed) set_camera(CameraPreset::Iso);
 }
+
+void Scene::set_dark_background(bool dark) {
+  impl_->dark = dark;
+  if (dark)
+    apply_dark_background(impl_->renderer);
+  else
+    impl_->renderer->SetBackground(1.0, 1.0, 1.0);  // the drawing's own colours come back at the next update
+}
+
+std::vector<state::LabelBox> Scene::label_boxes() const { return impl_->labels.boxes(); }
 
 void Scene::set_camera(CameraPreset preset) {
   vtkCamera* cam = impl_->renderer->GetActiveCamera();

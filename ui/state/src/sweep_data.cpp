@@ -96,7 +96,7 @@ FigureData sweep_figure(const SweepData& d) {
   const std::string x = "theta (deg)";
   FigureData f;
   f.id = "gui-sweep";
-  f.title = "Sweep of the current design (solid: with the ring, dashed: without)";
+  f.title = "Sweep of the current design";  // the charts say what dashed lines are, per tab
   f.panels.push_back({"Twisting moment", x, "M_t (N mm)", {series("M_t", xr, d.Mt_Nmm)}, false});
   f.panels.push_back({"Calf foot slide", x, "X_e (mm)", {series("X_e", xr, d.Xe_mm)}, false});
   f.panels.push_back({"Contact position", x, "contact (mm)",

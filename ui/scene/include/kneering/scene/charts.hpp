@@ -28,6 +28,11 @@ struct ChartStyle {
 // Replaces the content of `scene` with the panels of fig laid out in a grid.
 void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyle& style = {});
 
+// Rebuilds the figure last built on scene with ChartStyle::font_scale =
+// font_scale (text, line widths, ticks; presentation mode). No-op on a scene
+// without a figure.
+void set_font_scale(vtkContextScene* scene, double font_scale);
+
 // Round tick positions for an axis showing [lo, hi]: equally spaced by a step
 // of 1, 2, 2.5 or 5 x 10^k, the smallest that needs at most max_intervals
 // intervals; the first tick is <= lo and the last >= hi. Two ticks around lo

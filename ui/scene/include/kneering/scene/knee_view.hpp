@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kneering/knee/knee_kinematics.hpp"
+#include "kneering/state/label_boxes.hpp"
 
 class vtkRenderer;
 
@@ -49,8 +50,12 @@ class KneeView {
   // out of range and for other than 1 or 2 models.
   void update(const KneeViewInput& input, const KneeViewOptions& options = {});
   vtkRenderer* renderer();
-  // The labels as placed at the last render.
+  // The labels as placed at the last render (a label with no room is
+  // shortened or not drawn, never overlapping another).
   std::vector<KneeLabelBox> labels() const;
+  // Every text drawn at the last render (titles and labels, layer Knee), in
+  // pixels of the window with the origin top-left.
+  std::vector<state::LabelBox> label_boxes() const;
   // Points (mm, world) of a named drawn element of panel `panel`, read back
   // from its actor: "contact", "condyle_trace", "plateau_trace", "icr", ...
   std::vector<std::array<double, 3>> drawn_points(int panel, const std::string& name) const;

@@ -5,9 +5,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "kneering/knee/knee_kinematics.hpp"
 #include "kneering/ring/ring.hpp"
+#include "kneering/state/label_boxes.hpp"
 
 class vtkRenderer;
 
@@ -61,6 +63,14 @@ class Scene {
   void set_camera(CameraPreset preset);
   // The renderer holding every actor; add it to any vtkRenderWindow.
   vtkRenderer* renderer();
+  // Dark (true) or white (false) background; on dark, the drawing's dark
+  // ink and text are lightened (image_style.hpp) at every update.
+  void set_dark_background(bool dark);
+  // Every text drawn at the last render (anchored labels: layer Scene; the
+  // overlay's lines and the colour bar: Overlay), in pixels of the window
+  // (top-left origin). Placed inside the view, never overlapping; a label
+  // with no room is shortened or not drawn (docs/RENDERING.md "Labels").
+  std::vector<state::LabelBox> label_boxes() const;
   // Picks the ring at display coordinates (pixels, origin bottom-left) after a render.
   std::optional<RingPick> pick(int x, int y);
 
