@@ -1,14 +1,13 @@
-// The calf-foot label and the colour bar do not overlap in narrow views
-// (issue 11): the label's box as drawn (the billboard's quad after the
-// render, projected to the screen) against the colour bar's box.
+// The scene's text in narrow views (issue 11, issue 16): the calf-foot label
+// (or its short form, the X_e reading) stays clear of the colour bar, and no
+// two texts of Scene::label_boxes overlap or leave the view, at 480x900,
+// 600x800, 700x700 and 1600x1000 from the iso, front and top cameras.
 #include <gtest/gtest.h>
-#include <vtkBillboardTextActor3D.h>
 #include <vtkCoordinate.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
-#include <vtkTextRenderer.h>
 
 #include <algorithm>
 #include <array>
@@ -22,24 +21,9 @@
 namespace kneering::scene {
 namespace {
 
-using Box = std::array<double, 4>;  // x0, y0, x1, y1 in display pixels
+using Box = std::array<double, 4>;  // x0, y0, x1, y1, pixels from the top-left
 
 bool intersect(const Box& a, const Box& b) { return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]; }
-
-// The label's quad of the last render (vtkBillboardTextActor3D::GetBounds), on screen.
-Box drawn_box(vtkRenderer* ren, vtkBillboardTextActor3D* label) {
-  const double* b = label->GetBounds();
-  Box box{1e9, 1e9, -1e9, -1e9};
-  for (int i = 0; i < 8; ++i) {
-    ren->SetWorldPoint(b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)], 1.0);
-    ren->WorldToDisplay();
-    double d[3];
-    ren->GetDisplayPoint(d);
-    box[0] = std::min(box[0], d[0]), box[1] = std::min(box[1], d[1]);
-    box[2] = std::max(box[2], d[0]), box[3] = std::max(box[3], d[1]);
-  }
-  return box;
-}
 
 TEST(OverlayLayout, CalfFootLabelClearsTheColourBarInNarrowViews) {
   const RingDesign design;
@@ -61,42 +45,35 @@ TEST(OverlayLayout, CalfFootLabelClearsTheColourBarInNarrowViews) {
       scene.set_camera(cam);
       win.window()->Render();
       vtkRenderer* ren = scene.renderer();
-      vtkBillboardTextActor3D* label = nullptr;
       vtkScalarBarActor* bar = nullptr;
       vtkPropCollection* props = ren->GetViewProps();
       props->InitTraversal();
-      while (vtkProp* p = props->GetNextProp()) {
-        if (auto* l = vtkBillboardTextActor3D::SafeDownCast(p); l && l->GetInput() &&
-                                                                 std::string(l->GetInput()).rfind("calf foot", 0) == 0)
-          label = l;
+      while (vtkProp* p = props->GetNextProp())
         if (auto* b = vtkScalarBarActor::SafeDownCast(p)) bar = b;
-      }
-      ASSERT_NE(label, nullptr);
       ASSERT_NE(bar, nullptr);
-      Box lb = drawn_box(ren, label);
-      if (lb[2] - lb[0] < 1) {
-        // No quad recorded (the billboard sometimes keeps its anchor as
-        // bounds): the text's box at the anchor plus the display offset.
-        int tb[4];
-        ASSERT_TRUE(vtkTextRenderer::GetInstance()->GetBoundingBox(label->GetTextProperty(), label->GetInput(), tb,
-                                                                   win.window()->GetDPI()));
-        const double* x = label->GetPosition();
-        ren->SetWorldPoint(x[0], x[1], x[2], 1.0);
-        ren->WorldToDisplay();
-        double d[3];
-        ren->GetDisplayPoint(d);
-        const int* off = label->GetDisplayOffset();
-        lb = {d[0] + off[0] + tb[0], d[1] + off[1] + tb[2], d[0] + off[0] + tb[1], d[1] + off[1] + tb[3]};
-      }
       const int* p0 = bar->GetPositionCoordinate()->GetComputedDisplayValue(ren);
       const int* p1 = bar->GetPosition2Coordinate()->GetComputedDisplayValue(ren);
-      const Box bb{double(std::min(p0[0], p1[0])), double(std::min(p0[1], p1[1])), double(std::max(p0[0], p1[0])),
-                   double(std::max(p0[1], p1[1]))};
+      const Box bb{double(std::min(p0[0], p1[0])), double(h - std::max(p0[1], p1[1])), double(std::max(p0[0], p1[0])),
+                   double(h - std::min(p0[1], p1[1]))};
+      const auto boxes = scene.label_boxes();
+      const auto calf = std::find_if(boxes.begin(), boxes.end(), [](const state::LabelBox& b) {
+        return b.layer == state::LabelLayer::Scene && (b.text.rfind("calf foot", 0) == 0 || b.text.rfind("X_e", 0) == 0);
+      });
+      ASSERT_NE(calf, boxes.end()) << "the calf foot's label is drawn";
+      const Box lb{calf->x, calf->y, calf->x + calf->w, calf->y + calf->h};
       ASSERT_GT(lb[2] - lb[0], 20) << "a label box of some width";
       EXPECT_FALSE(intersect(lb, bb)) << "label [" << lb[0] << ", " << lb[2] << "] x [" << lb[1] << ", " << lb[3]
                                       << "], bar [" << bb[0] << ", " << bb[2] << "] x [" << bb[1] << ", " << bb[3]
                                       << "]";
-      EXPECT_LE(lb[2], w) << "inside the view";
+      for (size_t i = 0; i < boxes.size(); ++i) {
+        const auto& a = boxes[i];
+        EXPECT_TRUE(a.x >= 0 && a.y >= 0 && a.x + a.w <= w && a.y + a.h <= h) << "'" << a.text << "' leaves the view";
+        for (size_t j = i + 1; j < boxes.size(); ++j) {
+          const auto& b = boxes[j];
+          EXPECT_FALSE(intersect({a.x, a.y, a.x + a.w, a.y + a.h}, {b.x, b.y, b.x + b.w, b.y + b.h}))
+              << "'" << a.text << "' overlaps '" << b.text << "'";
+        }
+      }
       ++checked;
     }
   EXPECT_EQ(checked, 12);

@@ -121,8 +121,15 @@ TEST(SceneUpdate, InPlaceUpdateDrawsWhatAFreshSceneDraws) {
       ADD_FAILURE() << "step " << k << ": the updated scene differs from a fresh one in " << differing
                     << " pixels: " << base << "_{updated,fresh}.png";
     }
-    EXPECT_EQ(reused.renderer()->GetViewProps()->GetNumberOfItems(),
-              fresh.renderer()->GetViewProps()->GetNumberOfItems());
+    // The same props drawn (text actors kept hidden for reuse do not count).
+    auto visible = [](Scene& s) {
+      int n = 0;
+      vtkPropCollection* props = s.renderer()->GetViewProps();
+      props->InitTraversal();
+      while (vtkProp* p = props->GetNextProp()) n += p->GetVisibility();
+      return n;
+    };
+    EXPECT_EQ(visible(reused), visible(fresh));
     // Steps 2 and 3 draw the same props: the first (the strip) is kept.
     vtkObject* first = reused.renderer()->GetViewProps()->GetItemAsObject(0);
     if (k == 3) {
@@ -159,6 +166,16 @@ TEST(SceneOverlay, AColourFieldHasItsBarWithoutTheTextOverlay) {
     scene.update(in, opt);
     EXPECT_EQ(count_bars(scene).first, 0) << "no field, no bar";
   }
+  // The overlay's lines are drawn at the render (label_boxes, layer overlay).
+  auto overlay_lines = [](Scene& s) {
+    cli::OffscreenWindow win(800, 500);
+    win.window()->AddRenderer(s.renderer());
+    win.window()->Render();
+    int n = 0;
+    for (const auto& b : s.label_boxes()) n += b.layer == state::LabelLayer::Overlay;
+    win.window()->RemoveRenderer(s.renderer());
+    return n;
+  };
   SceneOptions with_text;
   Scene scene;
   scene.update(in, with_text);
@@ -166,7 +183,8 @@ TEST(SceneOverlay, AColourFieldHasItsBarWithoutTheTextOverlay) {
   without_text.show_overlay = false;
   Scene bare;
   bare.update(in, without_text);
-  EXPECT_EQ(count_bars(scene).second, count_bars(bare).second + 1) << "show_overlay adds the one text block";
+  EXPECT_GE(overlay_lines(scene), 5) << "show_overlay draws the text lines";
+  EXPECT_EQ(overlay_lines(bare), 0) << "and nothing without it";
 }
 
 }  // namespace

@@ -107,8 +107,12 @@ bool PanelChart::Paint(vtkContext2D* painter) {
     const double span = x_range_[1] - x_range_[0];
     double plot_w = std::max(10.0, static_cast<double>(this->Point2[0] - this->Point1[0]));
     if (x_group) {
-      (*x_group)[this] = plot_w;
-      for (const auto& [chart, width] : *x_group) plot_w = std::min(plot_w, width);
+      // Shared: from the narrowest cell of the group (known before the first
+      // paint, so the step does not wait for the other panels' layout).
+      (*x_group)[this] = GetSize().GetWidth();
+      double cell = GetSize().GetWidth();
+      for (const auto& [chart, width] : *x_group) cell = std::min(cell, width);
+      plot_w = std::max(10.0, 0.75 * cell);
     }
     const double steps[] = {1, 2, 5, 10, 15, 20, 30, 40, 60, 90, 120, 180, 360};
     double step = 0;
@@ -137,7 +141,9 @@ bool PanelChart::Paint(vtkContext2D* painter) {
     ax->SetRange(x_range_[0], x_range_[1]);
   }
   if (nice_y_) {
-    const double plot_h = std::max(10.0, static_cast<double>(this->Point2[1] - this->Point1[1]));
+    // From the cell (known at the first paint; the plot's own height waits
+    // for the legend's place, which took a render more to settle).
+    const double plot_h = std::max(10.0, 0.7 * GetSize().GetHeight());
     const int intervals = std::clamp(static_cast<int>(plot_h / y_tick_min_px_), 2, 10);  // 10: a readable figure
     const std::vector<double> ticks = nice_ticks(y_range_[0], y_range_[1], intervals);
     vtkAxis* ax = GetAxis(vtkAxis::LEFT);

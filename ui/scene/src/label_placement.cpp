@@ -96,7 +96,9 @@ int cost(const PxBox& b, const Eigen::Vector2d& anchor, bool leader, const PxObs
   for (const Placed& p : placed) {
     if (g.overlaps(p.box)) return kRejected;
     if (p.has_leader && segment_hits_box(p.leader.first, p.leader.second, g)) return kRejected;
-    if (leader && segment_hits_box(anchor, tip, p.box.grown(1))) return kRejected;
+    // (An anchor under a box, e.g. the colour bar, cannot help its leader starting there.)
+    const bool under = anchor.x() >= p.box.x0 && anchor.x() <= p.box.x1 && anchor.y() >= p.box.y0 && anchor.y() <= p.box.y1;
+    if (leader && !under && segment_hits_box(anchor, tip, p.box.grown(1))) return kRejected;
   }
   int n = leader ? leader_crossings(b, anchor, obs) : 0;
   if (obs.hits(g)) n += 20;

@@ -165,7 +165,13 @@ void SceneLabels::place_anchored(const PxBox& area, const PxObstacles& obstacles
     renderer_->WorldToDisplay();
     double a[3];
     renderer_->GetDisplayPoint(a);
-    if (!(a[2] > 0 && a[2] < 1) || a[0] < area.x0 || a[0] > area.x1 || a[1] < area.y0 || a[1] > area.y1) continue;
+    // An anchor just outside the view (the calf foot's, right of the foot)
+    // is pulled to its edge; one far outside names nothing in view.
+    const double mx = 0.25 * (area.x1 - area.x0), my = 0.25 * (area.y1 - area.y0);
+    if (!(a[2] > 0 && a[2] < 1) || a[0] < area.x0 - mx || a[0] > area.x1 + mx || a[1] < area.y0 - my ||
+        a[1] > area.y1 + my)
+      continue;
+    a[0] = std::clamp(a[0], area.x0, area.x1), a[1] = std::clamp(a[1], area.y0, area.y1);
     vtkTextActor* t = text(used_++);
     t->GetTextProperty()->ShallowCopy(l->GetTextProperty());
     t->GetTextProperty()->SetJustificationToLeft();
