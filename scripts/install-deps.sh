@@ -13,7 +13,7 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev
   xvfb xauth
   clang dpkg-dev
-  libcairo2-dev poppler-utils librsvg2-bin
+  libcairo2-dev poppler-utils librsvg2-bin libpng-dev
   ffmpeg fonts-dejavu-core
 )
 

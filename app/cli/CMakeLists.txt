@@ -55,7 +55,9 @@ kneering_warnings(kneering-cli)
 
 add_executable(kneering-cli-draw ${CLI_DUAL_SOURCES} ${CLI_DRAW_SOURCES})
 target_compile_definitions(kneering-cli-draw PRIVATE KNEERING_VERSION="${PROJECT_VERSION}" KNEERING_CLI_DRAW=1)
-target_link_libraries(kneering-cli-draw PRIVATE ${OSMESA_LIBRARY} kneering_cli_light kneering::scene)
+# libpng: animate writes its frames at zlib's fastest level (frame_sink.cpp).
+find_package(PNG REQUIRED)
+target_link_libraries(kneering-cli-draw PRIVATE ${OSMESA_LIBRARY} kneering_cli_light kneering::scene PNG::PNG)
 vtk_module_autoinit(TARGETS kneering-cli-draw MODULES ${VTK_LIBRARIES})
 set_target_properties(kneering-cli-draw PROPERTIES ENABLE_EXPORTS ON)
 kneering_warnings(kneering-cli-draw)

@@ -3,24 +3,54 @@
 
 #include <vtkImageData.h>
 #include <vtkOggTheoraWriter.h>
-#include <vtkPNGWriter.h>
+
+#include <png.h>
+
+#include <csetjmp>
+#include <cstdio>
 
 #include <memory>
 #include <stdexcept>
 
 namespace kneering::cli {
 
+namespace {
+
+// One frame as PNG through libpng at zlib's fastest level with the Sub filter
+// (docs/RENDERING.md "Animations": vtkPNGWriter's default level and its
+// adaptive filter search took a third of the cycle's CPU time).
+void write_png_fast(vtkImageData* im, const std::string& path) {
+  int dims[3];
+  im->GetDimensions(dims);
+  const int w = dims[0], h = dims[1], nc = im->GetNumberOfScalarComponents();
+  if (nc != 3 && nc != 4) throw std::runtime_error("frame " + path + ": " + std::to_string(nc) + " components");
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error("could not write frame " + path);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(f);
+    throw std::runtime_error("could not write frame " + path);
+  }
+  png_init_io(png, f);
+  png_set_compression_level(png, 1);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_IHDR(png, info, w, h, 8, nc == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+  png_write_info(png, info);
+  auto* data = static_cast<unsigned char*>(im->GetScalarPointer());
+  for (int y = h - 1; y >= 0; --y) png_write_row(png, data + static_cast<size_t>(y) * w * nc);  // VTK: bottom row first
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(f) != 0) throw std::runtime_error("could not write frame " + path);
+}
+
+}  // namespace
+
 std::unique_ptr<FrameSink> FrameSink::pngs(std::function<std::string(int)> path_of) {
   return std::unique_ptr<FrameSink>(new FrameSink(
-      [path_of = std::move(path_of)](vtkImageData* im, int i) {
-        auto w = vtkSmartPointer<vtkPNGWriter>::New();
-        w->SetInputData(im);
-        const std::string path = path_of(i);
-        w->SetFileName(path.c_str());
-        w->Write();
-        if (w->GetErrorCode() != 0) throw std::runtime_error("could not write frame " + path);
-      },
-      [] {}));
+      [path_of = std::move(path_of)](vtkImageData* im, int i) { write_png_fast(im, path_of(i)); }, [] {}));
 }
 
 std::unique_ptr<FrameSink> FrameSink::video(const std::string& path, int fps) {

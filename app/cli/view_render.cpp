@@ -31,7 +31,6 @@ struct FrameRenderer::Impl {
   std::optional<scene::Scene> ring;
   std::optional<scene::KneeView> knee;
   bool camera_placed = false;
-  vtkSmartPointer<vtkWindowToImageFilter> grab;
   Impl(ViewKind v, ImageSize s, const ImageStyle& st) : view(v), style(st), win(s.width * st.scale, s.height * st.scale) {}
 };
 
@@ -101,22 +100,18 @@ std::vector<state::LabelBox> FrameRenderer::label_boxes() const {
 }
 
 vtkSmartPointer<vtkImageData> FrameRenderer::image() {
-  Impl& im = *impl_;
-  if (!im.grab) {
-    im.grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-    im.grab->SetInput(im.win.window());
-    if (im.style.background == Background::Transparent)
-      im.grab->SetInputBufferTypeToRGBA();
-    else
-      im.grab->SetInputBufferTypeToRGB();
-    im.grab->ReadFrontBufferOff();
-    im.grab->ShouldRerenderOff();
-  }
-  im.grab->Modified();
-  im.grab->Update();
-  auto copy = vtkSmartPointer<vtkImageData>::New();
-  copy->DeepCopy(im.grab->GetOutput());
-  return copy;
+  // A filter per frame: its output is the frame's own image (no deep copy).
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(impl_->win.window());
+  if (impl_->style.background == Background::Transparent)
+    grab->SetInputBufferTypeToRGBA();
+  else
+    grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  vtkSmartPointer<vtkImageData> out = grab->GetOutput();
+  return out;
 }
 
 vtkRenderWindow* FrameRenderer::window() { return impl_->win.window(); }

@@ -362,8 +362,9 @@ size_t KneeView::Impl::panel_labels(const Frame& f, size_t i, size_t ti, PanelLa
     LabelRequest r;
     r.anchor = f.px(l.anchor + V2(offsets[i], 0));
     for (size_t k = 0; k < forms.size(); ++k) {
-      t->SetInput(printable(forms[k]).c_str());
-      const auto b = measure(t, f.dpi);
+      // Measured without SetInput: a changed input re-renders the text's texture.
+      int b[4] = {0, 0, 0, 0};
+      vtkTextRenderer::GetInstance()->GetBoundingBox(t->GetTextProperty(), printable(forms[k]), b, f.dpi);
       if (k == 0) r.width = b[1] - b[0], r.height = b[3] - b[2];
       else r.shorter.emplace_back(b[1] - b[0], b[3] - b[2]);
     }

@@ -81,10 +81,9 @@ RingLayer build_ring(const SceneInput& in, const SceneOptions& opt, const FieldV
   const Vec3 size(block, b + 3.0, block);
   add(layer.props, make_actor(make_box(root.p - 0.5 * block * root.frame.col(0), root.frame, size), kFootColor));
   add(layer.props, make_actor(make_box(tip.p + 0.5 * block * tip.frame.col(0), tip.frame, size), kFootColor));
-  // Right-justified, ending left of the block, so neither hides the other.
+  // Placed by SceneLabels clear of the block (scene_labels.hpp).
   auto thigh = make_label("thigh foot (clamped)", root.p + Vec3(-8, 0, 1.5 * block), kTextColor, font);
-  thigh->GetTextProperty()->SetJustificationToRight();
-  thigh->SetDisplayOffset(-4, 4);
+
   layer.thigh_label = thigh;
   add(layer.props, layer.thigh_label);
 

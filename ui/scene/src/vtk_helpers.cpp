@@ -1,4 +1,5 @@
 #include "vtk_helpers.hpp"
+#include "unicode_text.hpp"
 
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
@@ -228,7 +229,7 @@ vtkSmartPointer<vtkBillboardTextActor3D> make_label(const std::string& text, con
   a->SetPosition(at.x(), at.y(), at.z());
   a->GetTextProperty()->SetColor(color.r, color.g, color.b);
   a->GetTextProperty()->SetFontSize(font_size);
-  a->GetTextProperty()->SetFontFamilyToArial();
+  use_unicode_font(a->GetTextProperty());  // as SceneLabels draws it (no font switch per frame)
   a->GetTextProperty()->SetJustificationToLeft();
   a->GetTextProperty()->SetVerticalJustificationToBottom();
   a->SetDisplayOffset(4, 4);
