@@ -165,9 +165,10 @@ void SceneLabels::place_anchored(const PxBox& area, const PxObstacles& obstacles
     renderer_->WorldToDisplay();
     double a[3];
     renderer_->GetDisplayPoint(a);
-    // An anchor just outside the view (the calf foot's, right of the foot)
-    // is pulled to its edge; one far outside names nothing in view.
-    const double mx = 0.25 * (area.x1 - area.x0), my = 0.25 * (area.y1 - area.y0);
+    // An anchor outside the view (the calf foot's, right of the foot, in
+    // narrow views) is pulled to its edge; one further than the view's own
+    // size outside names nothing in view.
+    const double mx = area.x1 - area.x0, my = area.y1 - area.y0;
     if (!(a[2] > 0 && a[2] < 1) || a[0] < area.x0 - mx || a[0] > area.x1 + mx || a[1] < area.y0 - my ||
         a[1] > area.y1 + my)
       continue;
