@@ -38,6 +38,7 @@ set(CLI_DRAW_SOURCES
   headless_render.cpp
   view_render.cpp
   cmd_animate.cpp
+  frame_sink.cpp
   gait_draw.cpp
   osmesa_context.cpp
   osmesa_routing.cpp
@@ -62,7 +63,9 @@ kneering_warnings(kneering-cli)
 
 add_executable(kneering-cli-draw ${CLI_DUAL_SOURCES} ${CLI_DRAW_SOURCES})
 target_compile_definitions(kneering-cli-draw PRIVATE KNEERING_VERSION="${PROJECT_VERSION}" KNEERING_CLI_DRAW=1)
-target_link_libraries(kneering-cli-draw PRIVATE ${OSMESA_LIBRARY} kneering_cli_light kneering::scene)
+# libpng: animate writes its frames at zlib's fastest level (frame_sink.cpp).
+find_package(PNG REQUIRED)
+target_link_libraries(kneering-cli-draw PRIVATE ${OSMESA_LIBRARY} kneering_cli_light kneering::scene PNG::PNG)
 # report: cairo writes the PDF (as the vector figures), the GUI session of the design (kneering::state).
 pkg_check_modules(CLI_CAIRO REQUIRED IMPORTED_TARGET cairo)
 target_link_libraries(kneering-cli-draw PRIVATE PkgConfig::CLI_CAIRO kneering::state)

@@ -2,7 +2,9 @@
 #include "view_render.hpp"
 
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
 #include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
 
 #include <optional>
 
@@ -67,7 +69,7 @@ void FrameRenderer::render(const FrameState& state) {
   Impl& im = *impl_;
   if (im.ring) {
     im.ring->update(state.ring, im.ring_options);
-    if (im.style.background == Background::Dark) scene::apply_dark_background(im.ring->renderer());
+    if (im.style.background == Background::Dark) im.ring->set_dark_background(true);
     if (!im.camera_placed) {
       // Once (at the first frame of an animation too): the frame stays put
       // along an animation.
@@ -87,6 +89,29 @@ void FrameRenderer::render(const FrameState& state) {
 
 std::vector<unsigned char> FrameRenderer::png() {
   return impl_->win.render_png(0, impl_->style.background == Background::Transparent);
+}
+
+std::vector<state::LabelBox> FrameRenderer::label_boxes() const {
+  std::vector<state::LabelBox> out;
+  if (impl_->ring) out = impl_->ring->label_boxes();
+  if (impl_->knee)
+    for (const state::LabelBox& b : impl_->knee->label_boxes()) out.push_back(b);
+  return out;
+}
+
+vtkSmartPointer<vtkImageData> FrameRenderer::image() {
+  // A filter per frame: its output is the frame's own image (no deep copy).
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(impl_->win.window());
+  if (impl_->style.background == Background::Transparent)
+    grab->SetInputBufferTypeToRGBA();
+  else
+    grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  vtkSmartPointer<vtkImageData> out = grab->GetOutput();
+  return out;
 }
 
 vtkRenderWindow* FrameRenderer::window() { return impl_->win.window(); }

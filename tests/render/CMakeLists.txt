@@ -57,3 +57,8 @@ kneering_add_gtest(test_export_cli
 target_include_directories(test_export_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
 set_target_properties(test_export_cli PROPERTIES ENABLE_EXPORTS ON)
 vtk_module_autoinit(TARGETS test_export_cli MODULES ${VTK_LIBRARIES})
+
+# --label-boxes of render and animate over a grid of sizes, views, angles and
+# knees: no overlap, inside the image, ink in each box; the JSON round trip.
+kneering_add_gtest(test_label_boxes SOURCES test_label_boxes.cpp
+  LIBS kneering_png_image kneering_test_support kneering::state nlohmann_json::nlohmann_json LABELS render)
