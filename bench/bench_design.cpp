@@ -45,7 +45,7 @@ void BM_DesignGrid1120(benchmark::State& state) {
     const ExploreResult r = explore_design_space(g, o);
     const double explore_s = seconds_since(t0);
     int solved = 0;
-    for (const DesignOutcome& d : r.designs) solved += d.status == "ok";
+    for (const DesignOutcome& d : r.designs) solved += d.status.ok();
     t0 = std::chrono::steady_clock::now();
     for (const Material& m : g.materials)
       for (double a : g.aspects)

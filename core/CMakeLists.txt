@@ -3,6 +3,7 @@
 # subject; the public headers under include/kneering/ mirror the groups.
 set(COMMON_SOURCES
   src/common/errors.cpp
+  src/common/outcome.cpp
   src/common/units.cpp
   src/common/params.cpp
   src/common/names.cpp
@@ -45,6 +46,7 @@ set(DESIGN_SOURCES   # design review: strengths, fatigue, verdicts, design space
   src/design/assessment.cpp
   src/design/design_space.cpp
   src/design/safety_color.cpp
+  src/design/contour.cpp
 )
 set(MOTION_SOURCES   # recorded motion: readers, filters, time series
   src/motion/motion_table.cpp

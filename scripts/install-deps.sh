@@ -15,6 +15,7 @@ PACKAGES=(
   clang dpkg-dev
   libcairo2-dev poppler-utils librsvg2-bin
   ffmpeg fonts-dejavu-core
+  munge slurmctld slurmd slurm-client   # scripts/slurm-local.sh: the job-array test (ctest -L slurm)
 )
 
 missing=()

@@ -22,12 +22,16 @@ set(CLI_LIGHT_SOURCES
   assess_table.cpp
   explore_table.cpp
   explore_maps.cpp
+  explore_shard.cpp
+  explore_merge.cpp
+  explore_slurm.cpp
   cmd_assess.cpp
 )
 # Compiled into each executable with KNEERING_CLI_DRAW = 0 or 1.
 set(CLI_DUAL_SOURCES
   main.cpp
   cmd_explore.cpp
+  cmd_merge.cpp
   cmd_gait.cpp
 )
 # Drawing: only in kneering-cli-draw.

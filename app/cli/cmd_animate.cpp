@@ -20,10 +20,13 @@
 #include <optional>
 
 #include "cli_common.hpp"
+#include "interrupt.hpp"
 #include "headless_render.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
 #include "kneering/motion/motion_file.hpp"
+#include "output_files.hpp"
+#include "output_directory.hpp"
 #include "view_render.hpp"
 
 namespace kneering::cli {
@@ -32,7 +35,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as shells report it
 
 struct AnimateArgs {
   std::optional<std::string> theta_deg;  // A:B:STEP; neither this nor --motion: 0 -> 120 -> 0 by 2 deg
@@ -133,10 +135,7 @@ class PendingOutput {
   PendingOutput(const std::string& out, bool video) : target_(out), video_(video) {
     std::error_code ec;
     const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
-    if (!fs::is_directory(dir, ec))
-      throw InvalidInput("--out '" + out + "': directory '" + dir.string() + "' does not exist");
-    if (access(dir.c_str(), W_OK) != 0)
-      throw InvalidInput("--out '" + out + "': directory '" + dir.string() + "' is not writable");
+    check_output_directory(dir.string(), "--out");  // created (with its parents) by open()
     if (video && fs::is_directory(target_, ec)) throw InvalidInput("--out '" + out + "' is a directory, not a .ogv file");
     if (!video && fs::exists(target_, ec) && !(fs::is_directory(target_, ec) && fs::is_empty(target_, ec)))
       throw InvalidInput("--out '" + out + "' exists and is not an empty directory (frames are never mixed into one)");
@@ -146,6 +145,7 @@ class PendingOutput {
   }
   // Creates the temporary directory (frames) or nothing (the video file is created by its writer).
   void open() {
+    make_output_directory(temp_.parent_path().string(), "--out");
     if (!video_) fs::create_directory(temp_);
   }
   const fs::path& temp() const { return temp_; }
@@ -192,6 +192,22 @@ std::string caption(const Samples& s, size_t i) {
   return buf;
 }
 
+// Options a view does not use are refused, not ignored (docs/CLI.md#animate).
+void refuse_unused_view_options(const AnimateArgs& a, ViewKind view) {
+  const AnimateArgs defaults;
+  if (view == ViewKind::Knee) {
+    if (a.camera != defaults.camera || a.color_by != defaults.color_by || a.thickness_scale != defaults.thickness_scale)
+      throw InvalidInput("--camera, --color-by and --thickness-scale are for the ring's 3D scene, which --view knee "
+                         "does not draw (use --view ring or --view both)");
+    if (a.knee_model && a.knee_models)
+      throw InvalidInput("--knee-model " + *a.knee_model + " and --knee-models " + *a.knee_models +
+                         ": --view knee draws the models of --knee-models; give only that one");
+  }
+  if (view == ViewKind::Ring && a.knee_models)
+    throw InvalidInput("--knee-models is for the knee view, which --view ring does not draw "
+                       "(use --view knee or --view both; the 3D scene's knee is --knee-model)");
+}
+
 int run_animate(const AnimateArgs& a) {
   // Validate everything before solving, rendering or writing anything.
   require_in_range("--fps", a.fps, 1, 120, "frames/s");
@@ -208,10 +224,11 @@ int run_animate(const AnimateArgs& a) {
     if (!a.knee_model) return design.knee == KneeJoint::Bio ? KneeModel::RollingSliding : KneeModel::Pin;
     return knee_model_from_string(*a.knee_model);
   });
+  refuse_unused_view_options(a, view);
   std::vector<KneeModel> models = {KneeModel::Pin, KneeModel::RollingSliding};
   if (a.knee_models)
     models = with_flag("--knee-models", [&] { return scene::knee_models_from_string(*a.knee_models); });
-  else if (view == ViewKind::Both)
+  else if (view == ViewKind::Both || a.knee_model)  // --view knee --knee-model 1 draws Model 1
     models = {knee};
   const NameTemplate name = parse_name(a.name);
   const bool video = is_video(a.out);

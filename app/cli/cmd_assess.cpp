@@ -5,6 +5,7 @@
 
 #include "assess_table.hpp"
 #include "cli_common.hpp"
+#include "interrupt.hpp"
 #include "kneering/common/errors.hpp"
 
 namespace kneering::cli {
@@ -24,8 +25,9 @@ int run_assess(const AssessArgs& a) {
   const AssessOptions options = assess_options(a.assess, formulation(a.ring));
   const RingDesign design = ring_design(a.ring);
   const DesignAssessment result = assess_design(design, options, shooting_options(a.ring));
-  if (!result.solved) {
-    std::cerr << "kneering-cli: assess: the ring did not converge at " << result.failure << "\n";
+  if (result.status.outcome == SolveOutcome::Cancelled) return kExitInterrupted;
+  if (!result.solved()) {
+    std::cerr << "kneering-cli: assess: the ring did not converge at " << result.status.message << "\n";
     return kExitNotConverged;
   }
   Table t = assessment_table(result);

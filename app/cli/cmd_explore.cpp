@@ -11,12 +11,16 @@
 
 #include "assess_table.hpp"
 #include "cli_common.hpp"
+#include "interrupt.hpp"
 #include "draw_routing.hpp"
 #include "explore_maps.hpp"
+#include "explore_shard.hpp"
+#include "explore_slurm.hpp"
 #include "explore_table.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
 #include "output_files.hpp"
+#include "output_directory.hpp"
 #if KNEERING_CLI_DRAW
 #include "headless_render.hpp"
 #endif
@@ -24,8 +28,6 @@
 namespace kneering::cli {
 
 namespace {
-
-inline constexpr int kExitInterrupted = 130;  // Ctrl-C: nothing written
 
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted = true; }
@@ -41,7 +43,44 @@ struct ExploreArgs {
   std::optional<int> jobs;  // not given: all cores
   bool no_maps = false;
   std::optional<double> current_aspect, current_h_mm;
+  std::optional<std::string> shard;  // "K/N" or "slurm"
+  std::optional<int> slurm;          // tasks of the job array
+  bool wait = false;
+  std::string slurm_args;
+  const CLI::App* app = nullptr;     // for the grid's fingerprint
 };
+
+// The options that set the grid and its designs, as CLI11 writes them
+// (without --out, --jobs, --shard, the maps and Slurm options): the slices of
+// one grid have the same fingerprint.
+std::string grid_fingerprint(const ExploreArgs& a) {
+  std::istringstream config(a.app->config_to_str(true, false));
+  std::string kept;
+  for (std::string line; std::getline(config, line);) {
+    bool skip = false;
+    for (const char* name : {"out=", "jobs=", "shard=", "slurm=", "wait=", "slurm-args=", "no-maps=",
+                             "current-aspect=", "current-h-mm="})
+      skip = skip || line.rfind(name, 0) == 0;
+    if (!skip) kept += line + "\n";
+  }
+  return fingerprint(kept);
+}
+
+int submit_slurm(const ExploreArgs& a) {
+  if (a.shard) throw InvalidInput("--slurm N and --shard go apart (--slurm submits the slices itself)");
+  require_in_range("--slurm", *a.slurm, 1, 10000);
+  check_output_directory(a.out, "--out");
+  SlurmSubmission s;
+  s.tasks = *a.slurm;
+  s.wait = a.wait;
+  s.sbatch_args = a.slurm_args;
+  s.out = a.out;
+  std::vector<std::string> args = remembered_arguments();
+  if (!args.empty() && args.front() == "explore") args.erase(args.begin());
+  s.explore_arguments = without_options(args, {"--slurm", "--slurm-args", "--out", "--shard"}, {"--wait", "--no-maps"});
+  s.explore_arguments.insert(s.explore_arguments.begin(), "explore");
+  return submit_explore_to_slurm(s);
+}
 
 // "A:B:STEP" or "a,b,c" (each item a number or a range), each within [lo, hi].
 std::vector<double> parse_values(const std::string& text, const std::string& flag, double lo, double hi,
@@ -99,42 +138,34 @@ std::vector<Material> parse_materials(const ExploreArgs& a) {
   return out;
 }
 
-int run_explore(const ExploreArgs& a) {
-#if !KNEERING_CLI_DRAW
-  if (!a.no_maps) delegate_to_draw_executable();  // the PNG maps are drawn by kneering-cli-draw
-#endif
-  if (a.current_aspect.has_value() != a.current_h_mm.has_value())
-    throw InvalidInput("--current-aspect and --current-h-mm go together (the design to mark on the maps)");
-  if (a.out.empty()) throw InvalidInput("--out DIR is required");
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_directory(a.out, ec)) throw InvalidInput("--out '" + a.out + "' is not an existing directory");
-  const std::string csv_path = (fs::path(a.out) / "designs.csv").string();
-  check_writable(csv_path, "--out");
-  if (a.jobs) require_in_range("--jobs", *a.jobs, 1, 256);
+// The grid and options from the arguments (InvalidInput naming the flag).
+std::pair<DesignGrid, ExploreOptions> explore_inputs(const ExploreArgs& a) {
   DesignGrid grid;
   grid.materials = parse_materials(a);
   grid.aspects = parse_values(a.aspects, "--aspect", 1, 100, "");
   for (double h : parse_values(a.h_mm, "--h-mm", 1e-3, 100, "mm")) grid.h.push_back(mm_to_m(h));
   for (double r : parse_values(a.radius_mm, "--radius-mm", 1, 1000, "mm")) grid.R.push_back(mm_to_m(r));
   ExploreOptions o;
-  {
-    RingCliOptions base = a.ring;  // knee, offsets, torsion, solver: the material and sizes come from the grid
-    base.material = "steel";
-    base.yield_mpa = base.ultimate_mpa = base.endurance_mpa = std::nullopt;
-    base.youngs_gpa = base.poisson = base.density = std::nullopt;
-    o.base = ring_design(base);
-    o.solver = shooting_options(a.ring);
-  }
+  RingCliOptions base = a.ring;  // knee, offsets, torsion, solver: the material and sizes come from the grid
+  base.material = "steel";
+  base.yield_mpa = base.ultimate_mpa = base.endurance_mpa = std::nullopt;
+  base.youngs_gpa = base.poisson = base.density = std::nullopt;
+  o.base = ring_design(base);
+  o.solver = shooting_options(a.ring);
   o.assess = assess_options(a.assess, formulation(a.ring));
   o.jobs = a.jobs.value_or(0);  // ExploreOptions: 0 = all cores
+  if (a.shard) o.slice = parse_shard(*a.shard);
+  return {grid, o};
+}
 
+// explore_design_space with a progress line on stderr (after 1 s) and Ctrl-C.
+ExploreResult solve_with_progress(const DesignGrid& grid, const ExploreOptions& o) {
   g_interrupted = false;
   auto* previous = std::signal(SIGINT, on_sigint);
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
   bool printed = false;
-  const ExploreResult r = explore_design_space(grid, o, [&](int done, int total) {
+  ExploreResult r = explore_design_space(grid, o, [&](int done, int total) {
     if (g_interrupted) return false;
     const auto now = std::chrono::steady_clock::now();
     const double elapsed = std::chrono::duration<double>(now - t0).count();
@@ -149,31 +180,67 @@ int run_explore(const ExploreArgs& a) {
   });
   std::signal(SIGINT, previous);
   if (printed) std::cerr << "\n";
-  if (r.cancelled || g_interrupted) {
+  if (g_interrupted) r.cancelled = true;
+  return r;
+}
+
+std::optional<CurrentDesign> current_design(const ExploreArgs& a) {
+  if (!a.current_aspect) return std::nullopt;
+  return CurrentDesign{*a.current_aspect, *a.current_h_mm};
+}
+
+using OutputFiles = std::vector<std::pair<std::string, std::vector<unsigned char>>>;
+
+std::vector<unsigned char> bytes(const std::string& text) { return {text.begin(), text.end()}; }
+
+// designs.csv, and the maps unless --no-maps (or a slice: merge draws them).
+OutputFiles explore_files(const ExploreArgs& a, const ExploreResult& r, const ExploreOptions& o) {
+  namespace fs = std::filesystem;
+  const std::string csv_path = (fs::path(a.out) / "designs.csv").string();
+  if (a.shard) {
+    const SliceHeader h{KNEERING_VERSION, grid_fingerprint(a), o.slice, r.grid_size, o.assess.safety_target,
+                        current_design(a)};
+    return {{csv_path, bytes(slice_csv(r, h))}};
+  }
+  OutputFiles files{{csv_path, bytes(designs_csv(r))}};
+#if KNEERING_CLI_DRAW
+  if (!a.no_maps)
+    for (const auto& [name, fig] : explore_figures(r, o.assess.safety_target, current_design(a)))
+      files.push_back({(fs::path(a.out) / name).string(), render_figure_png(fig, ImageSize{1600, 1000})});
+#endif
+  return files;
+}
+
+int run_explore(const ExploreArgs& a) {
+  if (a.current_aspect.has_value() != a.current_h_mm.has_value())
+    throw InvalidInput("--current-aspect and --current-h-mm go together (the design to mark on the maps)");
+  if (!a.slurm && (a.wait || !a.slurm_args.empty()))
+    throw InvalidInput(std::string(a.wait ? "--wait" : "--slurm-args") + " needs --slurm N (it is for the Slurm submission)");
+  if (a.slurm) return submit_slurm(a);
+#if !KNEERING_CLI_DRAW
+  if (!a.no_maps && !a.shard) delegate_to_draw_executable();  // the PNG maps are drawn by kneering-cli-draw
+#endif
+  check_output_directory(a.out, "--out");
+  if (a.jobs) require_in_range("--jobs", *a.jobs, 1, 256);
+  const auto [grid, o] = explore_inputs(a);
+  const auto t0 = std::chrono::steady_clock::now();
+  const ExploreResult r = solve_with_progress(grid, o);
+  if (r.cancelled) {
     std::cerr << "kneering-cli: explore interrupted; nothing written\n";
     return kExitInterrupted;
   }
-  const std::string text = designs_csv(r);
-  std::vector<std::pair<std::string, std::vector<unsigned char>>> files{
-      {csv_path, std::vector<unsigned char>(text.begin(), text.end())}};
-#if KNEERING_CLI_DRAW
-  if (!a.no_maps) {
-    std::optional<CurrentDesign> current;
-    if (a.current_aspect) current = CurrentDesign{*a.current_aspect, *a.current_h_mm};
-    for (const auto& [name, fig] : explore_figures(r, o.assess.safety_target, current))
-      files.push_back({(fs::path(a.out) / name).string(), render_figure_png(fig, ImageSize{1600, 1000})});
-  }
-#endif
-  for (const auto& [path, bytes] : files) write_file_atomically(path, bytes, "--out");
+  const OutputFiles files = explore_files(a, r, o);
+  make_output_directory(a.out, "--out");
+  for (const auto& [path, content] : files) write_file_atomically(path, content, "--out");
   int ok = 0, pass = 0, front = 0;
   for (const DesignOutcome& d : r.designs) {
-    ok += d.status == "ok";
-    pass += d.status == "ok" && d.assessment.verdict == Verdict::Pass;
+    ok += d.status.ok();
+    pass += d.status.ok() && d.assessment.verdict == Verdict::Pass;
     front += d.pareto;
   }
   std::cout << "designs=" << r.designs.size() << " solved=" << ok << " pass=" << pass << " pareto=" << front
             << " wall_s=" << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
-            << " out=" << csv_path << "\n";
+            << " out=" << files.front().first << "\n";
   return kExitOk;
 }
 
@@ -195,9 +262,18 @@ Command register_explore(CLI::App& app) {
   sub->add_option("--h-mm", args->h_mm, "thickness h values, mm: A:B:STEP or a,b,c")->capture_default_str()->group(g);
   sub->add_option("--radius-mm", args->radius_mm, "ring radius values, mm: A:B:STEP or a,b,c")
       ->capture_default_str()->group(g);
-  sub->add_option("--out", args->out, "existing directory for designs.csv")->group(g);
+  sub->add_option("--out", args->out, "directory for designs.csv and the maps (created if missing)")->group(g);
   sub->add_option("--jobs", args->jobs, "threads [1, 256] (default: all cores)")->group(g);
   sub->add_flag("--no-maps", args->no_maps, "only designs.csv, no PNG maps")->group(g);
+  const std::string c = "Cluster";
+  sub->add_option("--shard", args->shard,
+                  "compute slice K of N (K/N, K in [0, N-1]) or slurm (SLURM_ARRAY_TASK_ID of SLURM_ARRAY_TASK_COUNT); "
+                  "designs.csv only, merge the slices with kneering-cli merge")->group(c);
+  sub->add_option("--slurm", args->slurm, "submit N slices as a Slurm job array and their merge [1, 10000]")->group(c);
+  sub->add_flag("--wait", args->wait, "--slurm: wait for the merge job and return its exit status")->group(c);
+  sub->add_option("--slurm-args", args->slurm_args, "--slurm: extra sbatch options, e.g. \"--partition=short --time=1:00:00\"")
+      ->group(c);
+  args->app = sub;
   sub->add_option_function<double>("--current-aspect", [args](double v) { args->current_aspect = v; },
                                    "b/h of the design to mark on the maps")->group(g);
   sub->add_option_function<double>("--current-h-mm", [args](double v) { args->current_h_mm = v; },

@@ -27,7 +27,31 @@ struct RenderArgs {
   ImageCliOptions image;  // --background, --scale, --format
   std::string view = "ring";             // --view knee | ring | both (view_render.hpp)
   std::optional<std::string> knee_models;  // --knee-models; not given: pin,3 (knee), the drawn knee (both)
+  const CLI::App* app = nullptr;           // which options were given
 };
+
+// Options a view does not use are refused, not ignored (docs/CLI.md#render).
+void refuse_unused_options(const RenderArgs& a, ViewKind view) {
+  auto given = [&](const char* name) { return a.app && a.app->count(name) > 0; };
+  if (view == ViewKind::Knee) {
+    for (const char* name : {"--camera", "--color-by", "--thickness-scale"})
+      if (given(name))
+        throw InvalidInput(std::string(name) + " is for the ring's 3D scene, which --view knee does not draw "
+                           "(use --view ring or --view both)");
+    if (a.app)  // the ring's design and solver (but --knee, which sets the drawn knee's default)
+      for (const CLI::Option* o : a.app->get_options())
+        if (o->get_group() == "Ring, knee and solver" && o->count() > 0 && !o->get_lnames().empty() &&
+            o->get_lnames().front() != "knee")
+          throw InvalidInput("--" + o->get_lnames().front() + " is an option of the ring, which --view knee does "
+                             "not draw or solve (use --view ring or --view both)");
+    if (a.knee_model && a.knee_models)
+      throw InvalidInput("--knee-model " + *a.knee_model + " and --knee-models " + *a.knee_models +
+                         ": --view knee draws the models of --knee-models; give only that one");
+  }
+  if (view == ViewKind::Ring && a.knee_models)
+    throw InvalidInput("--knee-models is for the knee view, which --view ring does not draw "
+                       "(use --view knee or --view both; the 3D scene's knee is --knee-model)");
+}
 
 KneeModel drawn_knee(const RenderArgs& a, const RingDesign& d) {
   if (!a.knee_model) return d.knee == KneeJoint::Bio ? KneeModel::RollingSliding : KneeModel::Pin;
@@ -50,12 +74,13 @@ int run_render(const RenderArgs& a) {
   const RingDesign design = ring_design(a.ring);
   const KneeModel knee = with_flag("--knee-model", [&] { return drawn_knee(a, design); });
   const ViewKind view = view_from_string(a.view, "--view");
+  refuse_unused_options(a, view);
   scene::KneeViewInput knee_in;
   knee_in.geometry = design.knee_geometry;
   knee_in.theta = deg_to_rad(a.theta_deg);
   if (a.knee_models)
     knee_in.models = with_flag("--knee-models", [&] { return scene::knee_models_from_string(*a.knee_models); });
-  else if (view == ViewKind::Both)
+  else if (view == ViewKind::Both || a.knee_model)  // --view knee --knee-model 1 draws Model 1
     knee_in.models = {knee};
   check_writable(a.out, "--out");
   if (view == ViewKind::Knee) {  // no ring to solve
@@ -92,7 +117,8 @@ Command register_render(CLI::App& app) {
   sub->add_option("--theta-deg", args->theta_deg, "flexion angle theta, deg [0, 150]")->capture_default_str();
   add_ring_options(sub, args->ring);
   sub->add_option("--knee-model", args->knee_model,
-                  "knee drawn: pin | 1 | 2 | 3 (default: pin for --knee pin, 3 for --knee bio)");
+                  "knee drawn: pin | 1 | 2 | 3 (default: pin for --knee pin, 3 for --knee bio); "
+                  "--view knee: the one model drawn");
   sub->add_option("--size", args->size, "image size WIDTHxHEIGHT, px [64, 8192]")->capture_default_str();
   sub->add_option("--camera", args->camera, "view: iso | front | side | top")->capture_default_str();
   sub->add_option("--color-by", args->color_by, "ring colour field: none | twist | bending | stress | shear | von-mises")
@@ -105,6 +131,7 @@ Command register_render(CLI::App& app) {
   sub->add_option("--knee-models", args->knee_models,
                   "knee view: one or two of pin, 1, 2, 3, side by side (default pin,3; with --view both the drawn knee)");
   sub->add_option("--out", args->out, "output PNG file (written to a temporary name, then renamed)")->required();
+  args->app = sub;
   return {sub, [args] { return run_render(*args); }};
 }
 

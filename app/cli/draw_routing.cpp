@@ -1,4 +1,5 @@
 #include "draw_routing.hpp"
+#include "explore_slurm.hpp"
 
 #include <unistd.h>
 
@@ -46,6 +47,12 @@ bool is_draw_command(std::string_view name) {
 void remember_arguments(int argc, char** argv) {
   g_argc = argc;
   g_argv = argv;
+}
+
+std::vector<std::string> remembered_arguments() {
+  std::vector<std::string> out;
+  for (int i = 1; i < g_argc; ++i) out.emplace_back(g_argv[i]);
+  return out;
 }
 
 void delegate_to_draw_executable() {

@@ -19,11 +19,11 @@ Table designs_table(const ExploreResult& r) {
   t.columns.push_back("pareto_front");
   t.columns.push_back("angle_resolution_30_deg");
   for (const DesignOutcome& d : r.designs) {
-    std::string status = d.status;  // one CSV cell: no commas or line breaks
+    std::string status = d.status.text();  // one CSV cell: no commas or line breaks
     for (char& c : status)
       if (c == ',' || c == '\n' || c == '\r') c = ';';
     std::vector<nlohmann::json> row{d.material.name, d.aspect, m_to_mm(d.h), m_to_mm(d.b), m_to_mm(d.R), status};
-    if (d.status == "ok") {
+    if (d.status.ok()) {
       const nlohmann::ordered_json summary = assessment_summary(d.assessment);
       for (const auto& [k, v] : summary.items()) row.push_back(v);
       row.push_back(d.pareto);

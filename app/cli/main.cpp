@@ -21,6 +21,7 @@
 
 #include "cli_common.hpp"
 #include "draw_routing.hpp"
+#include "explore_shard.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/studies/study.hpp"
 
@@ -40,6 +41,7 @@ std::vector<Command> register_commands(CLI::App& app) {
                                    register_study(app), register_sensor(app),   register_rod(app)};
   commands.push_back(register_assess(app));
   commands.push_back(register_explore(app));  // draws its PNG maps in kneering-cli-draw
+  commands.push_back(register_merge(app));    // draws its PNG maps in kneering-cli-draw
   commands.push_back(register_gait(app));     // draws its PNGs (--out) in kneering-cli-draw
 #if KNEERING_CLI_DRAW
   commands.push_back(register_render(app));

@@ -1,4 +1,5 @@
 #include "output_files.hpp"
+#include "output_directory.hpp"
 
 #include <unistd.h>
 
@@ -45,6 +46,28 @@ void write_file_atomically(const std::string& path, const std::vector<unsigned c
     fs::remove(tmp, ec);
     throw InvalidInput(flag + " '" + path + "' could not be written (rename failed)");
   }
+}
+
+void check_output_directory(const std::string& dir, const std::string& flag) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) throw InvalidInput(flag + " DIR is required");
+  std::error_code ec;
+  fs::path existing = fs::absolute(dir, ec);
+  while (!existing.empty() && !fs::exists(existing, ec) && existing.has_parent_path() &&
+         existing.parent_path() != existing)
+    existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec))
+    throw InvalidInput(flag + " '" + dir + "': '" + existing.string() + "' is not a directory");
+  if (access(existing.c_str(), W_OK) != 0)
+    throw InvalidInput(flag + " '" + dir + "': directory '" + existing.string() + "' is not writable");
+}
+
+void make_output_directory(const std::string& dir, const std::string& flag) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (dir.empty() || !fs::is_directory(dir, ec))
+    throw InvalidInput(flag + " '" + dir + "' is not a directory and could not be created");
 }
 
 }  // namespace kneering::cli

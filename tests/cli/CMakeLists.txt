@@ -17,3 +17,10 @@ kneering_add_gtest(test_cli_input_files SOURCES test_cli_input_files.cpp LIBS kn
 add_dependencies(test_cli_input_files kneering-cli)
 kneering_add_gtest(test_cli_gait SOURCES test_cli_gait.cpp LIBS kneering_test_support nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(test_cli_gait kneering-cli)
+kneering_add_gtest(test_cli_shard SOURCES test_cli_shard.cpp LIBS kneering_test_support LABELS cli)
+add_dependencies(test_cli_shard kneering-cli kneering-cli-draw)
+kneering_add_gtest(test_cli_options SOURCES test_cli_options.cpp LIBS kneering_test_support LABELS cli)
+add_dependencies(test_cli_options kneering-cli kneering-cli-draw)
+# A real single-node Slurm (scripts/slurm-local.sh; root): select with `ctest -L slurm`.
+kneering_add_gtest(test_cli_slurm SOURCES test_cli_slurm.cpp LIBS kneering_test_support LABELS cli slurm)
+add_dependencies(test_cli_slurm kneering-cli kneering-cli-draw)

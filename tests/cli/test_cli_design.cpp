@@ -195,7 +195,8 @@ TEST(CliExplore, AFailingDesignIsARowAndBadInput) {
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(cells(lines[1])[5], "ok");
   EXPECT_EQ(cells(lines[2])[5].rfind("invalid: section width b", 0), 0u) << lines[2];
-  expect_bad_input("explore --material steel --out /nonexistent/dir", {"--out", "/nonexistent/dir"});
+  std::ofstream(dir / "plain") << "a file, not a directory";
+  expect_bad_input("explore --material steel --out " + (dir / "plain" / "sub").string(), {"--out", "plain", "not a directory"});
   expect_bad_input("explore --material wood --out " + dir.string(), {"'wood'", "steel"});
   expect_bad_input("explore --aspect 0:5:1 --out " + dir.string(), {"--aspect", "0"});
   expect_bad_input("explore --h-mm 0.2:x:0.1 --out " + dir.string(), {"--h-mm", "'x'"});

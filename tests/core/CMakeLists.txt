@@ -21,5 +21,7 @@ kneering_add_gtest(test_rates SOURCES test_rates.cpp LIBS kneering::core LABELS 
 kneering_add_gtest(test_knee_dynamics_rate SOURCES test_knee_dynamics_rate.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_gait SOURCES test_gait.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_design_space SOURCES test_design_space.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_design_slices SOURCES test_design_slices.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_contour SOURCES test_contour.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_sensor_series SOURCES test_sensor_series.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_input_parsers SOURCES test_input_parsers.cpp LIBS kneering::core LABELS core)

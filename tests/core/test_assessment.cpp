@@ -54,7 +54,7 @@ TEST(Assessment, YieldSafetyFactorLandsInEachBand) {
     d.material.ultimate = std::max(d.material.ultimate, d.material.yield);
     d.material.endurance = d.material.ultimate;  // fatigue passes: only strength decides
     const DesignAssessment a = assess_design(d, coarse());
-    ASSERT_TRUE(a.solved) << a.failure;
+    ASSERT_TRUE(a.solved()) << a.status.text();
     EXPECT_NEAR(a.yield_safety_factor, n, 1e-9 * n);
     EXPECT_NEAR(a.peak_von_mises, peak, 1e-9 * peak);
     EXPECT_EQ(a.criteria[0].verdict, band) << n;
@@ -74,7 +74,7 @@ TEST(Assessment, FatigueFactorOfTheFlexionCycle) {
     // 1/n = (peak/2)/sigma_e + (peak/2)/sigma_u -> sigma_e
     d.material.endurance = 0.5 * peak / (1 / n - 0.5 * peak / d.material.ultimate);
     const DesignAssessment a = assess_design(d, coarse());
-    ASSERT_TRUE(a.solved) << a.failure;
+    ASSERT_TRUE(a.solved()) << a.status.text();
     EXPECT_NEAR(a.fatigue_safety_factor, n, 1e-9 * n);
     EXPECT_NEAR(a.fatigue.worst.range, peak, 1e-9 * peak);
     EXPECT_EQ(a.criteria[1].verdict, band);
@@ -98,7 +98,7 @@ TEST(Assessment, ThetaMaxSafeAgainstBisection) {
   AssessOptions o = coarse(0, 120, 5);
   o.safety_target = target;
   const DesignAssessment a = assess_design(d, o);
-  ASSERT_TRUE(a.solved);
+  ASSERT_TRUE(a.solved());
   EXPECT_NEAR(rad_to_deg(lo), 67.0, 1e-6);
   // The largest grid angle at or below the crossing.
   EXPECT_NEAR(rad_to_deg(a.theta_max_safe), 65.0, 1e-9);
@@ -129,7 +129,7 @@ TEST(Assessment, SensitivityIsAConvergedCentralDifference) {
   AssessOptions o;
   o.thetas = {theta};
   const DesignAssessment a = assess_design(kTable4, o);
-  ASSERT_TRUE(a.solved);
+  ASSERT_TRUE(a.solved());
   EXPECT_NEAR(a.rows[0].dXe_dtheta / richardson, 1.0, 1e-6);
   EXPECT_GT(std::abs(richardson), 1e-3);  // not a trivial zero: mm per rad at least
   // Across the range, also where X_e turns slowly (near full extension), to 1e-4 of the largest slope.
@@ -155,7 +155,7 @@ TEST(Assessment, TangentSensitivityEqualsCentralDifferences) {
     const DesignAssessment t = assess_design(d, o);
     o.sensitivity = AssessOptions::Sensitivity::CentralDifference;
     const DesignAssessment c = assess_design(d, o);
-    ASSERT_TRUE(t.solved && c.solved);
+    ASSERT_TRUE(t.solved() && c.solved());
     ASSERT_EQ(t.rows.size(), c.rows.size());
     double largest = 0;
     for (const AssessRow& r : c.rows) largest = std::max(largest, std::abs(r.dXe_dtheta));
@@ -172,7 +172,7 @@ TEST(Assessment, AngleResolutionAndDeadZone) {
   AssessOptions o = coarse(0, 120, 10);
   o.sensor_resolution = 1e-5;
   const DesignAssessment a = assess_design(kTable4, o);
-  ASSERT_TRUE(a.solved);
+  ASSERT_TRUE(a.solved());
   for (const AssessRow& r : a.rows) {
     if (r.dXe_dtheta == 0) {  // the tangent is exactly 0 at full extension (mirror symmetry)
       EXPECT_EQ(r.angle_resolution, std::numeric_limits<double>::infinity());
@@ -201,7 +201,7 @@ TEST(Assessment, AngleResolutionAndDeadZone) {
 
 TEST(Assessment, WearerBurdenIsTheDifferenceOfTwoInverseDynamics) {
   const DesignAssessment a = assess_design(kTable4, coarse(0, 120, 20));
-  ASSERT_TRUE(a.solved);
+  ASSERT_TRUE(a.solved());
   const RingModel model(kTable4);
   for (const AssessRow& r : a.rows) {
     const RingSolution s = model.solve(r.theta);
@@ -229,7 +229,7 @@ TEST(Assessment, WinklerFactorMatchesRoark) {
 TEST(Assessment, ValidityWarningsTriggerOnlyWhenTheyMust) {
   // The Table 4 ring: R/b = 12, b/h = 10 (checked range), strain well below 1 %.
   const DesignAssessment ok = assess_design(kTable4, coarse(0, 120, 30));
-  ASSERT_TRUE(ok.solved);
+  ASSERT_TRUE(ok.solved());
   EXPECT_TRUE(ok.warnings.empty()) << ok.warnings.front().message;
   // The delrin ring R = 10 mm, 10 x 10 mm: R/b = 1.
   RingDesign stub = kTable4;
@@ -263,7 +263,7 @@ TEST(Assessment, ValidityWarningsTriggerOnlyWhenTheyMust) {
   thick.h = 0.0015;
   thick.b = 0.0045;
   const DesignAssessment t = assess_design(thick, coarse(0, 120, 30));
-  ASSERT_TRUE(t.solved);
+  ASSERT_TRUE(t.solved());
   EXPECT_GT(t.peak_strain, 0.01);
   bool strain = false;
   for (const auto& x : t.warnings) strain |= x.kind == "strain";
@@ -272,7 +272,7 @@ TEST(Assessment, ValidityWarningsTriggerOnlyWhenTheyMust) {
 
 TEST(Assessment, MonotonicCalibrationAndOptions) {
   const DesignAssessment a = assess_design(kTable4, coarse(0, 120, 10));
-  ASSERT_TRUE(a.solved);
+  ASSERT_TRUE(a.solved());
   EXPECT_TRUE(a.monotonic);
   EXPECT_EQ(a.criteria[2].verdict, Verdict::Pass);
   AssessOptions bad = coarse();
@@ -283,8 +283,8 @@ TEST(Assessment, MonotonicCalibrationAndOptions) {
   EXPECT_THROW(assess_design(kTable4, bad), InvalidInput);
   // Cancel: no rows, says so.
   const DesignAssessment c = assess_design(kTable4, coarse(), {}, [](int done, int) { return done < 3; });
-  EXPECT_FALSE(c.solved);
-  EXPECT_EQ(c.failure, "cancelled");
+  EXPECT_FALSE(c.solved());
+  EXPECT_EQ(c.status.outcome, SolveOutcome::Cancelled);
 }
 
 }  // namespace

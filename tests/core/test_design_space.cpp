@@ -22,7 +22,7 @@ AssessOptions grid_options(double step_deg = 20) {
 
 // Rows agree to the solver tolerance (1e-10 of the normalized residual).
 void expect_same_assessment(const DesignAssessment& x, const DesignAssessment& y, double rel = 1e-7) {
-  ASSERT_TRUE(x.solved && y.solved);
+  ASSERT_TRUE(x.solved() && y.solved());
   ASSERT_EQ(x.rows.size(), y.rows.size());
   auto near = [rel](double a, double b, double scale) { return std::abs(a - b) <= rel * scale; };
   double xe = 0, dxe = 0, vm = 0, tau = 0, f = 0;
@@ -159,7 +159,7 @@ TEST(DesignSpace, RowsEqualIndependentAssessments) {
   EXPECT_GT(calls, 0);
   int scaled = 0;
   for (const DesignOutcome& d : r.designs) {
-    ASSERT_EQ(d.status, "ok");
+    ASSERT_TRUE(d.status.ok()) << d.status.text();
     scaled += d.scaled;
     RingDesign x;
     x.material = d.material;
@@ -183,22 +183,24 @@ TEST(DesignSpace, FailuresAndCancellationAreRows) {
   o.jobs = 1;
   const ExploreResult r = explore_design_space(g, o);
   ASSERT_EQ(r.designs.size(), 4u);
-  EXPECT_EQ(r.designs[0].status, "ok");
-  EXPECT_NE(r.designs[3].status.find("invalid: section width b"), std::string::npos) << r.designs[3].status;
+  EXPECT_TRUE(r.designs[0].status.ok());
+  EXPECT_EQ(r.designs[3].status.outcome, SolveOutcome::InvalidInput);
+  EXPECT_NE(r.designs[3].status.text().find("invalid: section width b"), std::string::npos) << r.designs[3].status.text();
   // A solver that cannot converge: every design a row that says so.
   o.solver.max_iterations = 1;
   o.solver.max_halvings = 0;
   const ExploreResult f = explore_design_space(g, o);
   for (const DesignOutcome& d : f.designs)
-    if (d.status.rfind("invalid", 0) != 0) {
-      EXPECT_EQ(d.status.rfind("not converged: theta = ", 0), 0u) << d.status;
+    if (d.status.outcome != SolveOutcome::InvalidInput) {
+      EXPECT_EQ(d.status.outcome, SolveOutcome::NotConverged) << d.status.text();
+      EXPECT_EQ(d.status.text().rfind("not converged: theta = ", 0), 0u) << d.status.text();
     }
   // Cancel after the first design.
   o.solver = {};
   const ExploreResult c = explore_design_space(g, o, [](int done, int) { return done < 2; });
   EXPECT_TRUE(c.cancelled);
   int cancelled = 0;
-  for (const DesignOutcome& d : c.designs) cancelled += d.status == "cancelled";
+  for (const DesignOutcome& d : c.designs) cancelled += d.status.outcome == SolveOutcome::Cancelled;
   EXPECT_GE(cancelled, 1);
 }
 

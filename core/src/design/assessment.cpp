@@ -240,130 +240,173 @@ bool predict(const std::vector<double>& thetas, size_t i, const AssessWork& w, c
 }
 }  // namespace
 
-DesignAssessment assess_model(const RingModel& model, const AssessOptions& options, const AssessWork* nb,
-                              AssessWork* keep, const AssessProgress& progress) {
-  const std::vector<double> thetas = options.grid();
-  const size_t n = thetas.size();
-  const bool tangent = options.sensitivity == AssessOptions::Sensitivity::Tangent;
-  if (nb && nb->main.size() != n) nb = nullptr;
-  DesignAssessment a;
-  a.design = model.design();
-  a.safety_target = options.safety_target;
-  a.sensor_resolution = options.sensor_resolution;
-  const int total = static_cast<int>(n);
-  AssessWork w;
-  w.design = a.design;
-  // A neighbour of another b/h or nu solves another normalized problem: its
-  // Jacobian at theta fits worse than this design's own at the previous angle
-  // (an h or R neighbour differs only in the axial stiffness 12 R^2 / b^2).
-  const bool far = nb && (std::abs(nb->design.b / nb->design.h - a.design.b / a.design.h) >
-                              1e-9 * (a.design.b / a.design.h) ||
-                          nb->design.material.nu != a.design.material.nu || nb->design.torsion != a.design.torsion);
-  if (!nb && !tangent) {
-    w.main = model.sweep(thetas, progress ? SweepProgress([&](int done, int) { return progress(done, 2 * total); })
-                                          : SweepProgress{});
+namespace {
+
+// A neighbour of another b/h or nu solves another normalized problem: its
+// Jacobian at theta fits worse than this design's own at the previous angle
+// (an h or R neighbour differs only in the axial stiffness 12 R^2 / b^2).
+bool is_far_neighbour(const RingDesign& neighbour, const RingDesign& design) {
+  const double aspect = design.b / design.h;
+  return std::abs(neighbour.b / neighbour.h - aspect) > 1e-9 * aspect ||
+         neighbour.material.nu != design.material.nu || neighbour.torsion != design.torsion;
+}
+
+std::string not_converged_at(double theta, const ShootingSummary& summary, const std::string& what = {}) {
+  return what + "theta = " + deg_text(theta) + " deg: " + summary.BriefReport();
+}
+
+// The converged solutions at every theta of the grid into work.main, each
+// predicted from the neighbour and the previous angles. The status says why
+// it stopped early (NotConverged at a theta, or Cancelled).
+SolveStatus solve_angles(const RingModel& model, const std::vector<double>& thetas, bool with_tangents,
+                         const AssessWork* neighbour, bool far, const AssessProgress& progress, AssessWork& work) {
+  const int steps = 2 * static_cast<int>(thetas.size());  // the angles, then the rows
+  if (!neighbour && !with_tangents) {
+    work.main = model.sweep(thetas, progress ? SweepProgress([&](int done, int) { return progress(done, steps); })
+                                             : SweepProgress{});
   } else {
-    for (size_t i = 0; i < n; ++i) {
+    for (size_t i = 0; i < thetas.size(); ++i) {
       RingSolution guess;
-      Eigen::VectorXd t_guess;
-      RingSolveRequest req;
-      req.tangent = tangent;
-      if (predict(thetas, i, w, nb, far, guess, t_guess)) req.warm = &guess;
-      if (t_guess.size() > 0) req.tangent_guess = &t_guess;
-      RingSolution s = model.solve(thetas[i], req);
-      if (!s.summary.IsSolutionUsable() && req.warm) {  // theta continuation, or a cold start
-        req.warm = i > 0 ? &w.main[i - 1] : nullptr;
-        req.tangent_guess = nullptr;
-        s = model.solve(thetas[i], req);
+      Eigen::VectorXd tangent_guess;
+      RingSolveRequest request;
+      request.tangent = with_tangents;
+      if (predict(thetas, i, work, neighbour, far, guess, tangent_guess)) request.warm = &guess;
+      if (tangent_guess.size() > 0) request.tangent_guess = &tangent_guess;
+      RingSolution solution = model.solve(thetas[i], request);
+      if (!solution.summary.IsSolutionUsable() && request.warm) {  // theta continuation, or a cold start
+        request.warm = i > 0 ? &work.main[i - 1] : nullptr;
+        request.tangent_guess = nullptr;
+        solution = model.solve(thetas[i], request);
       }
-      w.main.push_back(std::move(s));
-      if (!w.main.back().summary.IsSolutionUsable()) break;
-      if (progress && !progress(static_cast<int>(i) + 1, 2 * total)) break;
+      work.main.push_back(std::move(solution));
+      if (!work.main.back().summary.IsSolutionUsable()) break;
+      if (progress && !progress(static_cast<int>(i) + 1, steps)) break;
     }
   }
-  if (w.main.size() < n || !w.main.back().summary.IsSolutionUsable()) {
-    if (w.main.empty() || w.main.back().summary.IsSolutionUsable()) {
-      a.failure = "cancelled";
-    } else {
-      const RingSolution& f = w.main.back();
-      a.failure = "theta = " + deg_text(f.theta) + " deg: " + f.summary.BriefReport();
-    }
-    return a;
-  }
-  const Material& m = a.design.material;
-  const double h = options.derivative_step, lim = deg_to_rad(kThetaMaxDeg);
-  if (!tangent) {
-    w.plus.resize(n);
-    w.minus.resize(n);
-  }
-  const bool nb_slots = nb && nb->plus.size() == n && nb->minus.size() == n;
-  // A converged solve at theta_i + dt into slot; guess from the neighbour's
-  // slot (design secant) or the tangent of the grid; Jacobian of theta_i.
-  auto solve_near = [&](size_t i, double dt, const RingSolution* nb_slot, RingSolution& slot) {
-    const RingSolution& base = w.main[i];
+  if (work.main.size() == thetas.size() && work.main.back().summary.IsSolutionUsable()) return solved_status();
+  if (work.main.empty() || work.main.back().summary.IsSolutionUsable()) return {SolveOutcome::Cancelled, {}};
+  const RingSolution& failed = work.main.back();
+  return {SolveOutcome::NotConverged, not_converged_at(failed.theta, failed.summary)};
+}
+
+// dX_e/dtheta at theta_i by central differences of converged solves at
+// theta_i +- step (one-sided second order at the end of the allowed range).
+struct CentralDifference {
+  const RingModel& model;
+  const std::vector<double>& thetas;
+  const AssessWork& work;
+  const AssessWork* neighbour;  // with plus/minus slots of the same grid, or null
+  double step;                  // rad
+
+  // A converged solve at theta_i + dtheta into slot; guess from the
+  // neighbour's slot (design secant) or the tangent of the grid.
+  SolveStatus solve_near(size_t i, double dtheta, const RingSolution* neighbour_slot, RingSolution& slot) const {
+    const RingSolution& base = work.main[i];
     RingSolution guess;
-    if (nb_slot && usable_like(*nb_slot, base) && usable_like(nb->main[i], base)) {
-      guess = shifted(*nb_slot, base.unknowns - nb->main[i].unknowns);
+    if (neighbour_slot && usable_like(*neighbour_slot, base) && usable_like(neighbour->main[i], base)) {
+      guess = shifted(*neighbour_slot, base.unknowns - neighbour->main[i].unknowns);
       guess.jacobian = base.jacobian;
     } else {
       Eigen::VectorXd delta = Eigen::VectorXd::Zero(base.unknowns.size());
+      const size_t n = thetas.size();
       if (base.has_tangent) {
-        delta = dt * base.tangent;
+        delta = dtheta * base.tangent;
       } else if (n >= 2) {
         const size_t lo = i == 0 ? 0 : i - 1, hi = std::min(i + 1, n - 1);
-        delta = dt / (thetas[hi] - thetas[lo]) * (w.main[hi].unknowns - w.main[lo].unknowns);
+        delta = dtheta / (thetas[hi] - thetas[lo]) * (work.main[hi].unknowns - work.main[lo].unknowns);
       }
       guess = shifted(base, delta);
     }
     // Only X_e is needed here (from the end node): the fewest stations.
-    slot = model.solve(thetas[i] + dt, &guess, 2);
-    if (!slot.summary.IsSolutionUsable()) slot = model.solve(thetas[i] + dt, &base, 2);
-    if (slot.summary.IsSolutionUsable()) return true;
-    a.failure = "dX_e/dtheta at theta = " + deg_text(thetas[i] + dt) + " deg: " + slot.summary.BriefReport();
-    return false;
-  };
+    slot = model.solve(thetas[i] + dtheta, &guess, 2);
+    if (!slot.summary.IsSolutionUsable()) slot = model.solve(thetas[i] + dtheta, &base, 2);
+    if (slot.summary.IsSolutionUsable()) return solved_status();
+    return {SolveOutcome::NotConverged, not_converged_at(thetas[i] + dtheta, slot.summary, "dX_e/dtheta at ")};
+  }
+
+  SolveStatus derivative(size_t i, RingSolution& plus, RingSolution& minus, double& dxe_dtheta) const {
+    const bool central = thetas[i] + step <= deg_to_rad(kThetaMaxDeg);
+    const double plus_offset = central ? step : -2 * step;
+    const bool slots = neighbour && neighbour->plus.size() == thetas.size() && neighbour->minus.size() == thetas.size();
+    SolveStatus status = solve_near(i, plus_offset, slots ? &neighbour->plus[i] : nullptr, plus);
+    if (status.ok()) status = solve_near(i, -step, slots ? &neighbour->minus[i] : nullptr, minus);
+    if (!status.ok()) return status;
+    const double xe = work.main[i].Xe;
+    dxe_dtheta = central ? (plus.Xe - minus.Xe) / (2 * step) : (3 * xe - 4 * minus.Xe + plus.Xe) / (2 * step);
+    return status;
+  }
+};
+
+// The row of one converged solution with its dX_e/dtheta.
+AssessRow assess_row(const RingDesign& design, const RingSolution& solution, double dxe_dtheta,
+                     const AssessOptions& options) {
+  AssessRow row;
+  row.theta = solution.theta;
+  row.Xe = solution.Xe;
+  row.dXe_dtheta = dxe_dtheta;
+  row.angle_resolution = dxe_dtheta != 0 ? options.sensor_resolution / std::abs(dxe_dtheta) : kInf;
+  const PeakStress peak = peak_stresses(ring_stresses(design, solution));
+  const Material& material = design.material;
+  row.sigma_max = peak.normal.normal;
+  row.tau_max = peak.shear.shear;
+  row.von_mises_max = peak.von_mises_bound.von_mises_bound;
+  row.yield_safety_factor = row.von_mises_max > 0 ? material.yield / row.von_mises_max : kInf;
+  row.strain_max = row.sigma_max / material.E;
+  row.calf = solution.calf;
+  row.without_ring = inverse_dynamics(design.knee, solution.theta, design.knee_geometry, options.body);
+  row.with_ring = inverse_dynamics(design.knee, solution.theta, design.knee_geometry, options.body, solution.calf);
+  row.d_f_n = row.with_ring.f_n - row.without_ring.f_n;
+  row.d_f_theta = row.with_ring.f_theta - row.without_ring.f_theta;
+  row.d_tau_a = row.with_ring.tau_a - row.without_ring.tau_a;
+  return row;
+}
+
+}  // namespace
+
+DesignAssessment assess_model(const RingModel& model, const AssessOptions& options, const AssessWork* neighbour,
+                              AssessWork* keep, const AssessProgress& progress) {
+  const std::vector<double> thetas = options.grid();
+  const size_t n = thetas.size();
+  const int steps = 2 * static_cast<int>(n);
+  const bool with_tangents = options.sensitivity == AssessOptions::Sensitivity::Tangent;
+  if (neighbour && neighbour->main.size() != n) neighbour = nullptr;
+  DesignAssessment assessment;
+  assessment.design = model.design();
+  assessment.safety_target = options.safety_target;
+  assessment.sensor_resolution = options.sensor_resolution;
+  AssessWork work;
+  work.design = assessment.design;
+  const bool far = neighbour && is_far_neighbour(neighbour->design, assessment.design);
+  assessment.status = solve_angles(model, thetas, with_tangents, neighbour, far, progress, work);
+  if (!assessment.status.ok()) return assessment;
+  if (!with_tangents) {
+    work.plus.resize(n);
+    work.minus.resize(n);
+  }
+  const CentralDifference difference{model, thetas, work, neighbour, options.derivative_step};
   for (size_t i = 0; i < n; ++i) {
-    const RingSolution& s = w.main[i];
-    AssessRow r;
-    r.theta = s.theta;
-    r.Xe = s.Xe;
-    if (tangent && s.has_tangent) {
-      r.dXe_dtheta = s.dXe_dtheta;
-    } else {  // central difference of converged solves (also where a tangent failed)
-      const bool central = thetas[i] + h <= lim;
-      const double dp = central ? h : -2 * h;  // one-sided second order at the end of the allowed range
+    const RingSolution& solution = work.main[i];
+    double dxe_dtheta = solution.dXe_dtheta;
+    if (!(with_tangents && solution.has_tangent)) {  // central difference (also where a tangent failed)
       RingSolution plus, minus;
-      RingSolution& ps = tangent ? plus : w.plus[i];
-      RingSolution& ms = tangent ? minus : w.minus[i];
-      if (!solve_near(i, dp, nb_slots ? &nb->plus[i] : nullptr, ps) ||
-          !solve_near(i, -h, nb_slots ? &nb->minus[i] : nullptr, ms))
-        return a;
-      r.dXe_dtheta = central ? (ps.Xe - ms.Xe) / (2 * h) : (3 * s.Xe - 4 * ms.Xe + ps.Xe) / (2 * h);
+      const SolveStatus status = difference.derivative(i, with_tangents ? plus : work.plus[i],
+                                                       with_tangents ? minus : work.minus[i], dxe_dtheta);
+      if (!status.ok()) {
+        assessment.rows.clear();
+        assessment.status = status;
+        return assessment;
+      }
     }
-    r.angle_resolution = r.dXe_dtheta != 0 ? options.sensor_resolution / std::abs(r.dXe_dtheta) : kInf;
-    const PeakStress p = peak_stresses(ring_stresses(a.design, s));
-    r.sigma_max = p.normal.normal;
-    r.tau_max = p.shear.shear;
-    r.von_mises_max = p.von_mises_bound.von_mises_bound;
-    r.yield_safety_factor = r.von_mises_max > 0 ? m.yield / r.von_mises_max : kInf;
-    r.strain_max = r.sigma_max / m.E;
-    r.calf = s.calf;
-    r.without_ring = inverse_dynamics(a.design.knee, s.theta, a.design.knee_geometry, options.body);
-    r.with_ring = inverse_dynamics(a.design.knee, s.theta, a.design.knee_geometry, options.body, s.calf);
-    r.d_f_n = r.with_ring.f_n - r.without_ring.f_n;
-    r.d_f_theta = r.with_ring.f_theta - r.without_ring.f_theta;
-    r.d_tau_a = r.with_ring.tau_a - r.without_ring.tau_a;
-    a.rows.push_back(r);
-    if (progress && !progress(total + static_cast<int>(i) + 1, 2 * total)) {
-      a.rows.clear();
-      a.failure = "cancelled";
-      return a;
+    assessment.rows.push_back(assess_row(assessment.design, solution, dxe_dtheta, options));
+    if (progress && !progress(static_cast<int>(n + i) + 1, steps)) {
+      assessment.rows.clear();
+      assessment.status = {SolveOutcome::Cancelled, {}};
+      return assessment;
     }
   }
-  a.solved = true;
-  summarize_assessment(a);
-  if (keep) *keep = std::move(w);
-  return a;
+  summarize_assessment(assessment);
+  if (keep) *keep = std::move(work);
+  return assessment;
 }
 
 }  // namespace detail

@@ -68,8 +68,8 @@ AssessOptions assessment_options(const DesignState& s) {
 
 VerdictData verdict_from(const DesignAssessment& a, double theta_step_deg) {
   VerdictData v;
-  if (!a.solved) {
-    v.message = a.failure;
+  if (!a.solved()) {
+    v.message = a.status.message;
     v.overall = Band::Fail;
     return v;
   }
@@ -205,11 +205,11 @@ DesignSpace compute_design_space(const DesignState& s, const ReviewProgress& pro
     for (std::size_t ih = 0; ih < nh; ++ih) {
       const DesignOutcome& o = r.designs.at(ia * nh + ih);
       DesignSpaceCell& c = m.cells[ih * na + ia];
-      if (o.status == "cancelled") continue;
+      if (o.status.outcome == SolveOutcome::Cancelled) continue;
       ++m.done;
-      c.solved = o.status == "ok";
+      c.solved = o.status.ok();
       if (!c.solved) {
-        c.message = o.status;
+        c.message = o.status.text();
         continue;
       }
       c.yield_safety_factor = o.assessment.yield_safety_factor;

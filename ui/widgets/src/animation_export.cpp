@@ -60,7 +60,7 @@ AnimationExport::AnimationExport(QObject* parent)
   connect(process_, &QProcess::errorOccurred, this, [this](QProcess::ProcessError e) {
     if (e != QProcess::FailedToStart) return;
     remove_temporary();
-    emit finished(false, tr("Cannot run %1: %2").arg(process_->program(), process_->errorString()));
+    finish(ExportOutcome::Failed, tr("Cannot run %1: %2").arg(process_->program(), process_->errorString()));
   });
 }
 
@@ -122,12 +122,12 @@ void AnimationExport::on_finished(int code, QProcess::ExitStatus status) {
   if (!partial_line_.trimmed().isEmpty()) log_ += partial_line_ + "\n";
   if (cancelled_) {
     remove_temporary();
-    return emit finished(false, tr("cancelled"));
+    return finish(ExportOutcome::Cancelled, tr("cancelled"));
   }
   if (status != QProcess::NormalExit || code != 0) {
     remove_temporary();
     const QString why = log_.trimmed().isEmpty() ? tr("exit code %1").arg(code) : log_.trimmed();
-    return emit finished(false, why);
+    return finish(ExportOutcome::Failed, why);
   }
   const QFileInfo out(temp_);
   bool ok = out.exists();
@@ -137,9 +137,14 @@ void AnimationExport::on_finished(int code, QProcess::ExitStatus status) {
   remove_temporary();
   if (!ok) {
     remove_temporary();
-    return emit finished(false, tr("Cannot move the animation to %1").arg(target_));
+    return finish(ExportOutcome::Failed, tr("Cannot move the animation to %1").arg(target_));
   }
-  emit finished(true, target_);
+  finish(ExportOutcome::Written, target_);
+}
+
+void AnimationExport::finish(ExportOutcome outcome, const QString& message) {
+  outcome_ = outcome;
+  emit finished(outcome == ExportOutcome::Written, message);
 }
 
 void AnimationExport::remove_temporary() {

@@ -6,6 +6,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QPolygonF>
 #include <QProgressBar>
 #include <QTimer>
 #include <QToolButton>
@@ -14,7 +15,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
+#include "kneering/design/contour.hpp"
 #include "kneering/design/safety_color.hpp"
 #include "kneering/widgets/review_runner.hpp"
 
@@ -97,133 +100,89 @@ std::optional<std::pair<std::size_t, std::size_t>> DesignSpaceCanvas::cell_at(QP
   return std::pair{ih, ia};
 }
 
-void DesignSpaceCanvas::paintEvent(QPaintEvent*) {
-  QPainter p(this);
-  p.fillRect(rect(), Qt::white);
-  p.setRenderHint(QPainter::Antialiasing);
-  const QRectF plot = plot_rect();
-  const QFontMetrics fm(font());
+void DesignSpaceCanvas::paint_cells(QPainter& p) const {
   const double target = map_ ? map_->safety_target : 1.5;
   const auto na = grid_.aspects.size(), nh = grid_.h_mm.size();
-
-  // Cells.
   for (std::size_t ih = 0; ih < nh; ++ih)
     for (std::size_t ia = 0; ia < na; ++ia) {
-      const QRect r = cell_rect(ih, ia);
       QColor c(235, 235, 235);  // not computed yet
       if (map_ && ih * na + ia < map_->cells.size()) {
         const state::DesignSpaceCell& cell = map_->at(ih, ia);
         if (cell.solved) c = safety_color(cell.yield_safety_factor, target);
         else if (!cell.message.empty()) c = QColor(120, 120, 120);  // failed to solve
       }
-      p.fillRect(r, c);
+      p.fillRect(cell_rect(ih, ia), c);
     }
   p.setPen(QPen(QColor(255, 255, 255, 150), 1));
   for (std::size_t ia = 1; ia < na; ++ia) p.drawLine(cell_rect(0, ia).bottomLeft(), cell_rect(nh - 1, ia).topLeft());
   for (std::size_t ih = 1; ih < nh; ++ih) p.drawLine(cell_rect(ih, 0).bottomLeft(), cell_rect(ih, na - 1).bottomRight());
+}
 
-  // Contours: marching squares on the cell centres. value(ih, ia) < 0 below the level, NaN = no data.
-  // Returns the points drawn nearest the height label_y in the left and the
-  // right half of the plot (for labels on each branch); x < 0: none there.
-  auto contour = [&](const auto& value, double label_y = -1) {
-    std::array<QPointF, 2> near{QPointF(-1, -1), QPointF(-1, -1)};
-    for (std::size_t ih = 0; ih + 1 < nh; ++ih)
-      for (std::size_t ia = 0; ia + 1 < na; ++ia) {
-        // Corners counter-clockwise: (ih, ia), (ih, ia+1), (ih+1, ia+1), (ih+1, ia).
-        const std::size_t ch[4] = {ih, ih, ih + 1, ih + 1}, ca[4] = {ia, ia + 1, ia + 1, ia};
-        double v[4];
-        QPointF at[4];
-        bool ok = true;
-        for (int k = 0; k < 4; ++k) {
-          v[k] = value(ch[k], ca[k]);
-          ok = ok && std::isfinite(v[k]);
-          at[k] = to_pixel(grid_.aspects[ca[k]], grid_.h_mm[ch[k]]);
-        }
-        if (!ok) continue;
-        std::vector<QPointF> cross;
-        for (int k = 0; k < 4; ++k) {
-          const int j = (k + 1) % 4;
-          if ((v[k] < 0) != (v[j] < 0)) {
-            const double t = v[k] / (v[k] - v[j]);
-            cross.push_back(at[k] + t * (at[j] - at[k]));
-          }
-        }
-        if (cross.size() == 2) p.drawLine(cross[0], cross[1]);
-        if (cross.size() == 4) {  // saddle: pair the crossings by the centre's sign
-          const bool centre_low = (v[0] + v[1] + v[2] + v[3]) < 0;
-          const bool first_low = v[0] < 0;
-          if (centre_low == first_low) p.drawLine(cross[0], cross[1]), p.drawLine(cross[2], cross[3]);
-          else p.drawLine(cross[1], cross[2]), p.drawLine(cross[3], cross[0]);
-        }
-        for (const QPointF& q : cross) {
-          QPointF& best = near[q.x() < plot.center().x() ? 0 : 1];
-          if (best.x() < 0 || std::abs(q.y() - label_y) < std::abs(best.y() - label_y)) best = q;
-        }
-      }
-    return near;
-  };
-  if (map_ && nh >= 2 && na >= 2) {
-    // n_y = 1 (fail) and n_y = target (pass), on log(n_y).
-    for (const auto& [level, color, width] : {std::tuple{1.0, QColor(120, 0, 20), 2.5},
-                                              std::tuple{target, QColor(0, 80, 30), 2.5}}) {
-      p.setPen(QPen(color, width, level == 1.0 ? Qt::SolidLine : Qt::DashLine, Qt::RoundCap));
-      contour([&, level = level](std::size_t ih, std::size_t ia) {
-        const state::DesignSpaceCell& c = map_->at(ih, ia);
-        if (!c.solved) return std::nan("");
-        return std::log(std::clamp(c.yield_safety_factor, 1e-3, 1e3)) - std::log(level);
-      });
+namespace {
+// The map's n_y and angle resolution as fields over b/h x h (NaN: not solved).
+std::pair<GridField, GridField> map_fields(const state::DesignSpace& m) {
+  GridField safety{m.grid.aspects, m.grid.h_mm, {}}, resolution = safety;
+  for (std::size_t ih = 0; ih < m.grid.h_mm.size(); ++ih)
+    for (std::size_t ia = 0; ia < m.grid.aspects.size(); ++ia) {
+      const state::DesignSpaceCell& c = m.at(ih, ia);
+      safety.values.push_back(c.solved ? c.yield_safety_factor : std::nan(""));
+      resolution.values.push_back(c.solved && c.angle_resolution_30_deg > 0 ? c.angle_resolution_30_deg : std::nan(""));
     }
-    // Angle resolution at 30 deg: up to three 1-2-5 levels inside the map's range, on log(delta theta).
-    double lo = INFINITY, hi = 0;
-    for (const state::DesignSpaceCell& c : map_->cells)
-      if (c.solved && std::isfinite(c.angle_resolution_30_deg) && c.angle_resolution_30_deg > 0) {
-        lo = std::min(lo, c.angle_resolution_30_deg);
-        hi = std::max(hi, c.angle_resolution_30_deg);
+  return {safety, resolution};
+}
+
+// A label in a white box at q, kept inside the plot.
+void draw_label(QPainter& p, const QRectF& plot, QPointF q, const QString& t) {
+  const QFontMetrics fm(p.font());
+  QRectF box(0, 0, fm.horizontalAdvance(t) + 4, fm.height());
+  box.moveCenter(q);
+  box.moveRight(std::min(box.right(), plot.right() - 2));
+  box.moveLeft(std::max(box.left(), plot.left() + 2));
+  p.fillRect(box, QColor(255, 255, 255, 200));
+  p.drawText(box, Qt::AlignCenter, t);
+}
+}  // namespace
+
+void DesignSpaceCanvas::paint_contours(QPainter& p) const {
+  if (!map_ || grid_.h_mm.size() < 2 || grid_.aspects.size() < 2 || map_->cells.size() < 4) return;
+  const QRectF plot = plot_rect();
+  const auto [safety, resolution] = map_fields(*map_);
+  QFont small = font();
+  small.setPointSizeF(font().pointSizeF() * 0.85);
+  int resolution_index = 0;
+  for (const MapContour& c : design_map_contours(safety, resolution, map_->safety_target)) {
+    const bool angle = c.kind == MapContourKind::AngleResolution;
+    if (angle) p.setPen(QPen(QColor(20, 60, 160), 1.3, Qt::DotLine, Qt::RoundCap));
+    else if (c.kind == MapContourKind::FailSafety) p.setPen(QPen(QColor(120, 0, 20), 2.5, Qt::SolidLine, Qt::RoundCap));
+    else p.setPen(QPen(QColor(0, 80, 30), 2.5, Qt::DashLine, Qt::RoundCap));
+    // Labels of the angle resolution staggered over the upper half (away from
+    // the n_y contours near the bottom), one per half of the plot.
+    const double label_y = plot.top() + plot.height() * (0.15 + 0.15 * resolution_index);
+    std::array<std::optional<QPointF>, 2> nearest;
+    for (const Polyline& line : c.lines) {
+      QPolygonF poly;
+      for (const ContourPoint& q : line.points) poly << to_pixel(q.x, q.y);
+      p.drawPolyline(poly);
+      for (const QPointF& q : poly) {
+        auto& best = nearest[q.x() < plot.center().x() ? 0 : 1];
+        if (!best || std::abs(q.y() - label_y) < std::abs(best->y() - label_y)) best = q;
       }
-    std::vector<double> levels;
-    if (hi > lo)
-      for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= static_cast<int>(std::ceil(std::log10(hi))); ++e)
-        for (double m : {1.0, 2.0, 5.0}) {
-          const double l = m * std::pow(10.0, e);
-          if (l > lo && l < hi) levels.push_back(l);
-        }
-    while (levels.size() > 3) {  // keep every other one until three remain
-      std::vector<double> thin;
-      for (std::size_t k = 0; k < levels.size(); k += 2) thin.push_back(levels[k]);
-      levels = thin;
     }
-    QFont small = font();
-    small.setPointSizeF(font().pointSizeF() * 0.85);
-    const QFontMetrics sfm(small);
-    for (std::size_t k = 0; k < levels.size(); ++k) {
-      const double level = levels[k];
-      p.setPen(QPen(QColor(20, 60, 160), 1.3, Qt::DotLine, Qt::RoundCap));
-      // Labels staggered over the upper half, away from the contours of n_y near the bottom.
-      const double label_y = plot.top() + plot.height() * (0.15 + 0.15 * static_cast<double>(k));
-      const std::array<QPointF, 2> at = contour(
-          [&](std::size_t ih, std::size_t ia) {
-            const state::DesignSpaceCell& c = map_->at(ih, ia);
-            if (!c.solved || !(c.angle_resolution_30_deg > 0)) return std::nan("");
-            return std::log(c.angle_resolution_30_deg) - std::log(level);
-          },
-          label_y);
-      const QString t = QString::number(level, 'g', 2) + QStringLiteral("°");
-      p.setFont(small);
-      for (const QPointF& q : at) {
-        if (q.x() < 0) continue;
-        QRectF box(0, 0, sfm.horizontalAdvance(t) + 4, sfm.height());
-        box.moveCenter(q);
-        box.moveRight(std::min(box.right(), plot.right() - 2));
-        box.moveLeft(std::max(box.left(), plot.left() + 2));
-        p.fillRect(box, QColor(255, 255, 255, 200));
-        p.setPen(QColor(20, 60, 160));
-        p.drawText(box, Qt::AlignCenter, t);
-      }
-      p.setFont(font());
-    }
+    if (!angle) continue;
+    ++resolution_index;
+    p.save();
+    p.setFont(small);
+    p.setPen(QColor(20, 60, 160));
+    for (const auto& q : nearest)
+      if (q) draw_label(p, plot, *q, QString::number(c.level, 'g', 2) + QStringLiteral("°"));
+    p.restore();
   }
+}
 
-  // Axes.
+void DesignSpaceCanvas::paint_axes(QPainter& p) const {
+  const QRectF plot = plot_rect();
+  const QFontMetrics fm(font());
+  const auto na = grid_.aspects.size(), nh = grid_.h_mm.size();
   p.setPen(QPen(QColor(60, 60, 60), 1));
   p.setBrush(Qt::NoBrush);
   p.drawRect(plot);
@@ -248,8 +207,12 @@ void DesignSpaceCanvas::paintEvent(QPaintEvent*) {
   const QString yl = tr("h (mm)");
   p.drawText(QPointF(-fm.horizontalAdvance(yl) / 2.0, 0), yl);
   p.restore();
+}
 
-  // Colour bar (log scale) with the band edges.
+// Colour bar (log scale) with the band edges.
+void DesignSpaceCanvas::paint_legend(QPainter& p) const {
+  const double target = map_ ? map_->safety_target : 1.5;
+  const QFontMetrics fm(font());
   const QRectF lr = legend_rect();
   const double lo = std::log(kLegendLo), hi = std::log(kLegendHiFactor * target);
   for (int y = 0; y < static_cast<int>(lr.height()); ++y) {
@@ -270,21 +233,33 @@ void DesignSpaceCanvas::paintEvent(QPaintEvent*) {
   const QString nl = tr("n_y = σ_y / peak von Mises");
   p.drawText(QPointF(-fm.horizontalAdvance(nl) / 2.0, 0), nl);
   p.restore();
+}
 
-  // The current design.
+void DesignSpaceCanvas::paint_current(QPainter& p) const {
   const QPointF c = to_pixel(aspect_, h_mm_);
-  if (plot.adjusted(-1, -1, 1, 1).contains(c)) {
-    p.setPen(QPen(Qt::white, 4));
-    p.setBrush(Qt::NoBrush);
-    p.drawEllipse(c, 7, 7);
-    p.setPen(QPen(Qt::black, 2));
-    p.drawEllipse(c, 7, 7);
-    p.drawLine(c - QPointF(11, 0), c - QPointF(4, 0));
-    p.drawLine(c + QPointF(4, 0), c + QPointF(11, 0));
-    p.drawLine(c - QPointF(0, 11), c - QPointF(0, 4));
-    p.drawLine(c + QPointF(0, 4), c + QPointF(0, 11));
-  }
+  if (!plot_rect().adjusted(-1, -1, 1, 1).contains(c)) return;
+  p.setPen(QPen(Qt::white, 4));
+  p.setBrush(Qt::NoBrush);
+  p.drawEllipse(c, 7, 7);
+  p.setPen(QPen(Qt::black, 2));
+  p.drawEllipse(c, 7, 7);
+  p.drawLine(c - QPointF(11, 0), c - QPointF(4, 0));
+  p.drawLine(c + QPointF(4, 0), c + QPointF(11, 0));
+  p.drawLine(c - QPointF(0, 11), c - QPointF(0, 4));
+  p.drawLine(c + QPointF(0, 4), c + QPointF(0, 11));
+}
+
+void DesignSpaceCanvas::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), Qt::white);
+  p.setRenderHint(QPainter::Antialiasing);
+  paint_cells(p);
+  paint_contours(p);
+  paint_axes(p);
+  paint_legend(p);
+  paint_current(p);
   if (stale_ || !map_) {
+    const QRectF plot = plot_rect();
     p.fillRect(plot, QColor(255, 255, 255, 150));
     p.setPen(QColor(40, 40, 40));
     p.drawText(plot, Qt::AlignCenter, map_ ? tr("computing the map of the new design…") : tr("computing…"));

@@ -312,8 +312,8 @@ void MainWindow::export_animation_dialog() {
   connect(export_, &AnimationExport::finished, dialog, [this, dialog](bool ok, const QString& message) {
     dialog->close();
     if (ok) statusBar()->showMessage(tr("Animation written: %1").arg(message), 8000);
-    else if (message != tr("cancelled")) QMessageBox::warning(this, tr("Export animation"), message);
-    else statusBar()->showMessage(tr("Animation export cancelled"), 5000);
+    else if (export_->outcome() == ExportOutcome::Cancelled) statusBar()->showMessage(tr("Animation export cancelled"), 5000);
+    else QMessageBox::warning(this, tr("Export animation"), message);
   });
   dialog->show();
 }

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "kneering/common/outcome.hpp"
 #include "kneering/common/params.hpp"
 #include "kneering/design/fatigue.hpp"
 #include "kneering/ring/ring.hpp"
@@ -75,8 +76,8 @@ struct DesignAssessment {
   RingDesign design;
   double safety_target = 1.5;
   double sensor_resolution = 1e-5;   // m
-  bool solved = false;               // false: failure says where and why; no rows
-  std::string failure;               // "theta = 35 deg: no convergence, residual 1e-3 ..."
+  SolveStatus status;                // not Solved: the message says where and why ("theta = 35 deg: ..."); no rows
+  bool solved() const { return status.ok(); }
   std::vector<AssessRow> rows;
 
   Verdict verdict = Verdict::Fail;   // worst of the criteria with in_verdict
@@ -110,11 +111,11 @@ double winkler_inner_factor(double R, double b);
 std::vector<ValidityWarning> validity_warnings(const RingDesign& d, double peak_strain);
 
 // Progress (done, total) in theta steps; return false to cancel (then the
-// result has solved = false and failure = "cancelled").
+// result's status is Cancelled).
 using AssessProgress = std::function<bool(int done, int total)>;
 
 // Throws InvalidInput for bad options or design; a solve that fails is
-// reported in the result (solved = false), never thrown.
+// reported in the result's status (NotConverged with theta and the residual), never thrown.
 DesignAssessment assess_design(const RingDesign& design, const AssessOptions& options,
                                const ShootingOptions& solver = {}, const AssessProgress& progress = {});
 

@@ -41,11 +41,20 @@ struct DesignGrid {
 struct DesignOutcome {
   Material material;
   double aspect = 0, h = 0, b = 0, R = 0;  // m
-  std::string status = "ok";    // "ok" | "invalid: ..." | "not converged: ..." | "cancelled"
-  DesignAssessment assessment;  // solved when status == "ok"
+  SolveStatus status;           // Solved, InvalidInput (the design), NotConverged or Cancelled; text() for the CSV
+  DesignAssessment assessment;  // solved when status.ok()
   double angle_resolution_30 = 0;  // rad, angle resolution at 30 deg (linear between grid points; NaN outside)
   bool pareto = false;          // on the front of (max |d tau_a|, angle_resolution_30) among passing designs
   bool scaled = false;          // obtained by an exact scaling of another design's solve
+};
+
+// A deterministic part of the grid (explore --shard K/N): whole continuation
+// chains (cut into equal pieces when there are fewer chains than slices), the
+// designs scaled from them and every count-th invalid design, balanced by the
+// number of solves. count = 1: the whole grid.
+struct ExploreSlice {
+  int index = 0;  // [0, count)
+  int count = 1;  // [1, 100000]
 };
 
 struct ExploreOptions {
@@ -55,20 +64,28 @@ struct ExploreOptions {
   int jobs = 0;                 // threads; 0 = all cores
   bool scaling = true;          // exact scalings between designs
   bool continuation = true;     // start each design from its neighbour in h
+  ExploreSlice slice;           // the part of the grid to solve
 };
 
 // (done, total) designs; called from worker threads, one at a time; return false to cancel.
 using ExploreProgress = std::function<bool(int done, int total)>;
 
 struct ExploreResult {
-  std::vector<DesignOutcome> designs;  // materials x aspects x h x R, R fastest... see order below
+  std::vector<DesignOutcome> designs;  // materials x aspects x h x R, R fastest (of the slice only)
+  std::vector<size_t> grid_index;      // designs[i] is design grid_index[i] of the whole grid
+  size_t grid_size = 0;                // designs in the whole grid
   bool cancelled = false;
 };
 
 // Designs in the order material, aspect, h, R (R varies fastest). Throws
-// InvalidInput for empty axes or bad options.
+// InvalidInput for empty axes or bad options. With a slice of count > 1 only
+// the slice's designs (in grid order), with the Pareto front among them.
 ExploreResult explore_design_space(const DesignGrid& grid, const ExploreOptions& options,
                                    const ExploreProgress& progress = {});
+
+// Marks the Pareto front of the designs that solved and pass (burden
+// max |d tau_a| against angle_resolution_30).
+void mark_pareto_front(std::vector<DesignOutcome>& designs);
 
 // Pareto front for minimizing both a and b among eligible points: a point is
 // on it unless another eligible point is no worse in both and better in one.

@@ -22,6 +22,9 @@ QString find_kneering_cli();
 // solver and render options), without --out.
 QStringList design_cli_options(const state::DesignState& s);
 
+// How an export ended (finished's message says the path or why).
+enum class ExportOutcome { Written, Failed, Cancelled };
+
 class AnimationExport : public QObject {
   Q_OBJECT
  public:
@@ -35,10 +38,11 @@ class AnimationExport : public QObject {
   QString target() const { return target_; }
   QString temporary() const { return temp_; }
   QString log() const { return log_; }
+  ExportOutcome outcome() const { return outcome_; }  // of the last finished export
 
  signals:
   void progress(int done, int total);
-  // ok: target written; else message says why (or "cancelled").
+  // ok: target written; else message says why; outcome() tells failed from cancelled.
   void finished(bool ok, const QString& message);
 
  private:
@@ -49,6 +53,8 @@ class AnimationExport : public QObject {
   QTimer* kill_timer_;
   QString target_, temp_dir_, temp_, log_, partial_line_;
   bool cancelled_ = false, is_dir_ = false;
+  ExportOutcome outcome_ = ExportOutcome::Failed;
+  void finish(ExportOutcome outcome, const QString& message);
 };
 
 }  // namespace kneering::widgets

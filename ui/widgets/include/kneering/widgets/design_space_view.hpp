@@ -12,6 +12,7 @@
 #include "kneering/state/review.hpp"
 
 class QLabel;
+class QPainter;
 class QProgressBar;
 class QPushButton;
 class QTimer;
@@ -88,6 +89,12 @@ class DesignSpaceCanvas : public QWidget {
   QRectF legend_rect() const;
   std::optional<std::pair<std::size_t, std::size_t>> cell_at(QPointF p) const;
   QPointF to_pixel(double aspect, double h_mm) const;
+  // The parts of paintEvent, back to front.
+  void paint_cells(QPainter& p) const;
+  void paint_contours(QPainter& p) const;  // design_map_contours (core/design/contour.hpp), as the CLI maps
+  void paint_axes(QPainter& p) const;
+  void paint_legend(QPainter& p) const;
+  void paint_current(QPainter& p) const;
   std::shared_ptr<const state::DesignSpace> map_;
   state::DesignSpaceGrid grid_;
   double aspect_ = 10, h_mm_ = 0.635;
