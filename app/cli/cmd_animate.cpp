@@ -192,22 +192,6 @@ std::string caption(const Samples& s, size_t i) {
   return buf;
 }
 
-// Options a view does not use are refused, not ignored (docs/CLI.md#animate).
-void refuse_unused_view_options(const AnimateArgs& a, ViewKind view) {
-  const AnimateArgs defaults;
-  if (view == ViewKind::Knee) {
-    if (a.camera != defaults.camera || a.color_by != defaults.color_by || a.thickness_scale != defaults.thickness_scale)
-      throw InvalidInput("--camera, --color-by and --thickness-scale are for the ring's 3D scene, which --view knee "
-                         "does not draw (use --view ring or --view both)");
-    if (a.knee_model && a.knee_models)
-      throw InvalidInput("--knee-model " + *a.knee_model + " and --knee-models " + *a.knee_models +
-                         ": --view knee draws the models of --knee-models; give only that one");
-  }
-  if (view == ViewKind::Ring && a.knee_models)
-    throw InvalidInput("--knee-models is for the knee view, which --view ring does not draw "
-                       "(use --view knee or --view both; the 3D scene's knee is --knee-model)");
-}
-
 int run_animate(const AnimateArgs& a) {
   // Validate everything before solving, rendering or writing anything.
   require_in_range("--fps", a.fps, 1, 120, "frames/s");
@@ -224,7 +208,6 @@ int run_animate(const AnimateArgs& a) {
     if (!a.knee_model) return design.knee == KneeJoint::Bio ? KneeModel::RollingSliding : KneeModel::Pin;
     return knee_model_from_string(*a.knee_model);
   });
-  refuse_unused_view_options(a, view);
   std::vector<KneeModel> models = {KneeModel::Pin, KneeModel::RollingSliding};
   if (a.knee_models)
     models = with_flag("--knee-models", [&] { return scene::knee_models_from_string(*a.knee_models); });

@@ -71,11 +71,7 @@ TEST(CliOptions, OptionsAViewDoesNotDrawAreRefused) {
   expect_bad_input("render --view knee --tolerance 1e-8 --out " + out, {"--tolerance", "--view knee"});
   expect_bad_input("render --view ring --knee-models 1,2 --out " + out, {"--knee-models", "--view ring"});
   expect_bad_input("render --view knee --knee-model 1 --knee-models 2 --out " + out, {"--knee-model 1", "--knee-models 2"});
-  const std::string frames = fresh("refused-frames").string();
-  expect_bad_input("animate --view knee --color-by twist --out " + frames, {"--color-by", "--view knee"});
-  expect_bad_input("animate --view ring --knee-models 1 --out " + frames, {"--knee-models", "--view ring"});
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_FALSE(fs::exists(frames));
 }
 
 }  // namespace
