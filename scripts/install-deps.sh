@@ -17,6 +17,7 @@ PACKAGES=(
   ffmpeg fonts-dejavu-core
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-pandas jupyter-nbconvert python3-ipykernel python3-matplotlib
+  munge slurmctld slurmd slurm-client   # scripts/slurm-local.sh: the job-array test (ctest -L slurm)
 )
 
 missing=()

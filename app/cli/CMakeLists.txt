@@ -22,6 +22,9 @@ set(CLI_LIGHT_SOURCES
   assess_table.cpp
   explore_table.cpp
   explore_maps.cpp
+  explore_shard.cpp
+  explore_merge.cpp
+  explore_slurm.cpp
   cmd_assess.cpp
   cli_run.cpp
 )
@@ -29,6 +32,7 @@ set(CLI_LIGHT_SOURCES
 set(CLI_DUAL_SOURCES
   main.cpp
   cmd_explore.cpp
+  cmd_merge.cpp
   cmd_gait.cpp
 )
 # Drawing: only in kneering-cli-draw.

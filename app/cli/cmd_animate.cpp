@@ -22,10 +22,13 @@
 #include "cli_common.hpp"
 #include "frame_sink.hpp"
 #include "output_files.hpp"
+#include "interrupt.hpp"
 #include "headless_render.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
 #include "kneering/motion/motion_file.hpp"
+#include "output_files.hpp"
+#include "output_directory.hpp"
 #include "view_render.hpp"
 
 namespace kneering::cli {
@@ -34,7 +37,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as shells report it
 
 struct AnimateArgs {
   std::optional<std::string> theta_deg;  // A:B:STEP; neither this nor --motion: 0 -> 120 -> 0 by 2 deg
@@ -136,10 +138,7 @@ class PendingOutput {
   PendingOutput(const std::string& out, bool video) : target_(out), video_(video) {
     std::error_code ec;
     const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
-    if (!fs::is_directory(dir, ec))
-      throw InvalidInput("--out '" + out + "': directory '" + dir.string() + "' does not exist");
-    if (access(dir.c_str(), W_OK) != 0)
-      throw InvalidInput("--out '" + out + "': directory '" + dir.string() + "' is not writable");
+    check_output_directory(dir.string(), "--out");  // created (with its parents) by open()
     if (video && fs::is_directory(target_, ec)) throw InvalidInput("--out '" + out + "' is a directory, not a .ogv file");
     if (!video && fs::exists(target_, ec) && !(fs::is_directory(target_, ec) && fs::is_empty(target_, ec)))
       throw InvalidInput("--out '" + out + "' exists and is not an empty directory (frames are never mixed into one)");
@@ -149,6 +148,7 @@ class PendingOutput {
   }
   // Creates the temporary directory (frames) or nothing (the video file is created by its writer).
   void open() {
+    make_output_directory(temp_.parent_path().string(), "--out");
     if (!video_) fs::create_directory(temp_);
   }
   const fs::path& temp() const { return temp_; }
@@ -227,7 +227,7 @@ AnimatePlan plan_animate(const AnimateArgs& a) {
   });
   if (a.knee_models)
     p.models = with_flag("--knee-models", [&] { return scene::knee_models_from_string(*a.knee_models); });
-  else if (p.view == ViewKind::Both)
+  else if (p.view == ViewKind::Both || a.knee_model)  // --view knee --knee-model 1 draws Model 1
     p.models = {p.knee};
   p.name = parse_name(a.name);
   p.video = is_video(a.out);

@@ -1,4 +1,5 @@
 #include "draw_routing.hpp"
+#include "explore_slurm.hpp"
 
 #include <unistd.h>
 
@@ -53,6 +54,11 @@ void remember_arguments(int argc, char** argv) {
 
 InProcess::InProcess() { g_in_process = true; }
 InProcess::~InProcess() { g_in_process = false; }
+std::vector<std::string> remembered_arguments() {
+  std::vector<std::string> out;
+  for (int i = 1; i < g_argc; ++i) out.emplace_back(g_argv[i]);
+  return out;
+}
 
 void delegate_to_draw_executable() {
   if (g_in_process) throw NeedsDrawExecutable{};
