@@ -5,6 +5,10 @@ foreach(b bench_ring bench_study)
   target_link_libraries(${b} PRIVATE kneering::core benchmark::benchmark)
   kneering_warnings(${b})
 endforeach()
+# 3D check: one CalculiX run of the paper's ring, 0..120 deg (skips without ccx).
+add_executable(bench_fea bench_fea.cpp)
+target_link_libraries(bench_fea PRIVATE kneering::core benchmark::benchmark)
+kneering_warnings(bench_fea)
 # Knee owner: kinematics rows, the mean ratio quadrature, inverse dynamics.
 add_executable(bench_knee bench_knee.cpp)
 target_link_libraries(bench_knee PRIVATE kneering::core benchmark::benchmark)

@@ -46,6 +46,15 @@ set(DESIGN_SOURCES   # design review: strengths, fatigue, verdicts, design space
   src/design/design_space.cpp
   src/design/safety_color.cpp
 )
+set(FEA_SOURCES      # the 3D check: mesh, CalculiX deck, result readers, cache (docs/FEA.md)
+  src/fea/fea_mesh.cpp
+  src/fea/fea_deck.cpp
+  src/fea/fea_results.cpp
+  src/fea/fea_run.cpp
+  src/fea/fea_vtu.cpp
+  src/fea/ring_fea.cpp
+  src/fea/fea_cache.cpp
+)
 set(MOTION_SOURCES   # recorded motion: readers, filters, time series
   src/motion/motion_table.cpp
   src/motion/motion_file.cpp
@@ -58,7 +67,7 @@ set(MOTION_SOURCES   # recorded motion: readers, filters, time series
 
 add_library(kneering_core STATIC ${COMMON_SOURCES} ${KNEE_SOURCES} ${ROD_SOURCES}
                                  ${RING_SOURCES} ${SENSOR_SOURCES} ${STUDY_SOURCES}
-                                 ${DESIGN_SOURCES} ${MOTION_SOURCES})
+                                 ${DESIGN_SOURCES} ${MOTION_SOURCES} ${FEA_SOURCES})
 add_library(kneering::core ALIAS kneering_core)
 target_include_directories(kneering_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

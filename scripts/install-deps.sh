@@ -15,6 +15,7 @@ PACKAGES=(
   clang dpkg-dev
   libcairo2-dev poppler-utils librsvg2-bin
   ffmpeg fonts-dejavu-core
+  calculix-ccx   # the 3D check (kneering-cli fea, docs/FEA.md)
 )
 
 missing=()

@@ -23,6 +23,7 @@ set(CLI_LIGHT_SOURCES
   explore_table.cpp
   explore_maps.cpp
   cmd_assess.cpp
+  cmd_fea.cpp
 )
 # Compiled into each executable with KNEERING_CLI_DRAW = 0 or 1.
 set(CLI_DUAL_SOURCES

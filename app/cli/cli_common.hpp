@@ -116,6 +116,7 @@ Command register_rod(CLI::App& app);
 Command register_assess(CLI::App& app);
 Command register_explore(CLI::App& app);
 Command register_gait(CLI::App& app);
+Command register_fea(CLI::App& app);     // cmd_fea.cpp (3D check, runs ccx)
 Command register_render(CLI::App& app);
 Command register_figures(CLI::App& app);
 Command register_animate(CLI::App& app);  // cmd_animate.cpp (draws)

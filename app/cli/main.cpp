@@ -41,6 +41,7 @@ std::vector<Command> register_commands(CLI::App& app) {
   commands.push_back(register_assess(app));
   commands.push_back(register_explore(app));  // draws its PNG maps in kneering-cli-draw
   commands.push_back(register_gait(app));     // draws its PNGs (--out) in kneering-cli-draw
+  commands.push_back(register_fea(app));
 #if KNEERING_CLI_DRAW
   commands.push_back(register_render(app));
   commands.push_back(register_figures(app));

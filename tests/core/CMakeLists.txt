@@ -23,3 +23,6 @@ kneering_add_gtest(test_gait SOURCES test_gait.cpp LIBS kneering::core LABELS co
 kneering_add_gtest(test_design_space SOURCES test_design_space.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_sensor_series SOURCES test_sensor_series.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_input_parsers SOURCES test_input_parsers.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_fea_closed_form SOURCES test_fea_closed_form.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_fea_mesh SOURCES test_fea_mesh.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_fea_results SOURCES test_fea_results.cpp LIBS kneering::core LABELS core)

@@ -78,7 +78,8 @@ std::vector<ValidityWarning> validity_warnings(const RingDesign& d, double peak_
     w.push_back({"slenderness", "R/b = " + format_number(slender) +
                                     " < 10: not slender; the straight-beam stress underestimates the inner fibre "
                                     "of the curved beam by the Winkler factor " +
-                                    format_number(winkler_inner_factor(d.R, d.b)) + " (in-plane bending)"});
+                                    format_number(winkler_inner_factor(d.R, d.b)) +
+                                    " (in-plane bending); check it in 3D with kneering-cli fea (docs/FEA.md)"});
   if (peak_strain > kStrainLimit)
     w.push_back({"strain", "peak strain " + format_number(100 * peak_strain) +
                                " % > 1 %: beyond linear elasticity, the stresses and loads are not reliable"});

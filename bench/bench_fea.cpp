@@ -1,0 +1,46 @@
+// The 3D check's run time (docs/BENCHMARKS.md): the paper's ring (R 76.2 mm,
+// b 6.35 mm, h 0.635 mm, steel, Example 1) from 0 to 120 deg in 30 deg steps,
+// one CalculiX run (deck, ccx, parsing) on the default mesh and a coarse one.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <numbers>
+
+#include "kneering/fea/fea_run.hpp"
+#include "kneering/fea/ring_fea.hpp"
+
+using namespace kneering;
+
+namespace {
+
+// range(0): elements along the arc; range(1) across b; through h is 2.
+void BM_FeaPaperRingSweep(benchmark::State& state) {
+  if (!fea::find_ccx()) {
+    state.SkipWithError("ccx not installed (Debian calculix-ccx)");
+    return;
+  }
+  std::vector<double> thetas;
+  for (int d = 0; d <= 120; d += 30) thetas.push_back(d * std::numbers::pi / 180);
+  fea::RingFeaOptions o;
+  o.mesh = {int(state.range(0)), int(state.range(1)), 2};
+  const auto dir = std::filesystem::temp_directory_path() / "kneering-bench-fea";
+  double ccx = 0;
+  for (auto _ : state) {
+    const fea::RingFeaResult r = fea::run_ring_fea(RingDesign{}, thetas, o, dir);
+    ccx = r.ccx_time_s;
+    benchmark::DoNotOptimize(r.angles.back().Mt);
+  }
+  state.counters["ccx_s"] = ccx;
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_FeaPaperRingSweep)
+    ->ArgNames({"along", "across"})
+    ->Args({24, 2})
+    ->Args({48, 4})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

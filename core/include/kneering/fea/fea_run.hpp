@@ -1,0 +1,36 @@
+#pragma once
+// Running CalculiX (ccx) on a deck in a directory (docs/FEA.md).
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace kneering::fea {
+
+// ccx is not installed (the message names the Debian package).
+class CcxMissing : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+// ccx ran but did not finish every step (the message quotes what ccx said).
+class FeaNotConverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr const char* kCcxPackage = "calculix-ccx";
+
+// $KNEERING_CCX if set (an executable path), else "ccx" on $PATH; nullopt if neither.
+std::optional<std::filesystem::path> find_ccx();
+
+struct CcxOutput {
+  std::string dat, frd, log;  // the contents of job.dat, job.frd and ccx's console output
+  double wall_time_s = 0;
+};
+
+// Writes dir/job.inp, runs `ccx -i job` in dir (single-threaded), reads its
+// files. Throws CcxMissing when ccx cannot be found, FeaNotConverged when it
+// exits non-zero or reports an *ERROR (the message quotes its last error lines).
+CcxOutput run_ccx(const std::filesystem::path& dir, const std::string& job, const std::string& deck);
+
+}  // namespace kneering::fea

@@ -1,0 +1,120 @@
+// Per-design cache of the 3D check (fea_cache.hpp).
+#include "kneering/fea/fea_cache.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace kneering::fea {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string design_key(const RingDesign& d) {
+  std::ostringstream s;
+  char buf[40];
+  auto put = [&](double v) {
+    std::snprintf(buf, sizeof buf, "%.17g;", v);
+    s << buf;
+  };
+  s << d.material.name << ";";
+  for (double v : {d.material.E, d.material.nu, d.R, d.b, d.h}) put(v);
+  s << to_string(d.knee) << ";" << to_string(d.offsets) << ";" << d.self_weight << ";";
+  const KneeGeometry& g = d.knee_geometry;
+  for (double v : {g.r1, g.r2, g.a, g.b_e, g.x0, g.theta_t}) put(v);
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
+  for (unsigned char c : s.str()) h = (h ^ c) * 1099511628211ull;
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+fs::path fea_cache_dir() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return fs::path(x) / "kneering" / "fea";
+  const char* home = std::getenv("HOME");
+  return fs::path(home && *home ? home : "/tmp") / ".cache" / "kneering" / "fea";
+}
+
+namespace {
+json to_json(const RingDesign& d, const RingFeaResult& f, const std::vector<RodCheck>& rod) {
+  json j;
+  j["design_key"] = design_key(d);
+  j["mesh"] = to_string(f.mesh);
+  j["element"] = f.element;
+  j["end_grading"] = f.end_grading;
+  j["nodes"] = f.nodes;
+  j["elements"] = f.elements;
+  j["ccx_time_s"] = f.ccx_time_s;
+  j["angles"] = json::array();
+  for (size_t k = 0; k < f.angles.size(); ++k) {
+    const RingFeaAngle& a = f.angles[k];
+    json row = {{"theta", a.theta}, {"Xe", a.Xe}, {"Mt", a.Mt}, {"vm_interior", a.vm_interior},
+                {"foot_force", {a.foot_force.x(), a.foot_force.y(), a.foot_force.z()}}};
+    if (k < rod.size()) row["rod"] = {{"Xe", rod[k].Xe}, {"Mt", rod[k].Mt}, {"vm_interior", rod[k].vm_interior}};
+    j["angles"].push_back(row);
+  }
+  return j;
+}
+
+CachedFea from_json(const json& j, const fs::path& file) {
+  CachedFea c;
+  c.file = file;
+  c.fea.mesh = parse_mesh_size(j.at("mesh").get<std::string>());
+  c.fea.element = j.at("element").get<std::string>();
+  c.fea.end_grading = j.value("end_grading", 0.0);
+  c.fea.nodes = j.at("nodes").get<int>();
+  c.fea.elements = j.at("elements").get<int>();
+  c.fea.ccx_time_s = j.at("ccx_time_s").get<double>();
+  for (const json& row : j.at("angles")) {
+    RingFeaAngle a;
+    a.theta = row.at("theta").get<double>();
+    a.Xe = row.at("Xe").get<double>();
+    a.Mt = row.at("Mt").get<double>();
+    a.vm_interior = row.at("vm_interior").get<double>();
+    const json& ff = row.at("foot_force");
+    a.foot_force = Eigen::Vector3d(ff.at(0).get<double>(), ff.at(1).get<double>(), ff.at(2).get<double>());
+    c.fea.angles.push_back(a);
+    const json& r = row.at("rod");
+    c.rod.push_back({r.at("Xe").get<double>(), r.at("Mt").get<double>(), r.at("vm_interior").get<double>()});
+  }
+  return c;
+}
+}  // namespace
+
+fs::path store_fea(const RingDesign& design, const RingFeaResult& fea, const std::vector<RodCheck>& rod) {
+  const fs::path dir = fea_cache_dir();
+  fs::create_directories(dir);
+  const fs::path file = dir / (design_key(design) + "-" + to_string(fea.mesh) + ".json");
+  const fs::path tmp = fs::path(file.string() + ".tmp");
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << to_json(design, fea, rod).dump(1) << "\n";
+    if (!f) throw std::runtime_error("cannot write the fea cache file " + tmp.string());
+  }
+  fs::rename(tmp, file);
+  return file;
+}
+
+std::optional<CachedFea> find_cached_fea(const RingDesign& design) {
+  const fs::path dir = fea_cache_dir();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return std::nullopt;
+  const std::string prefix = design_key(design) + "-";
+  std::optional<CachedFea> best;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0 || entry.path().extension() != ".json") continue;
+    try {
+      std::ifstream f(entry.path());
+      const CachedFea c = from_json(json::parse(f), entry.path());
+      if (!best || c.fea.elements > best->fea.elements) best = c;
+    } catch (const std::exception&) {
+      continue;  // unreadable or from another version: ignored
+    }
+  }
+  return best;
+}
+
+}  // namespace kneering::fea
