@@ -18,6 +18,7 @@ PACKAGES=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-pandas jupyter-nbconvert python3-ipykernel python3-matplotlib
   munge slurmctld slurmd slurm-client   # scripts/slurm-local.sh: the job-array test (ctest -L slurm)
+  calculix-ccx   # the 3D check (kneering-cli fea, docs/FEA.md)
 )
 
 missing=()

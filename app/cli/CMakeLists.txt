@@ -27,6 +27,7 @@ set(CLI_LIGHT_SOURCES
   explore_slurm.cpp
   cmd_assess.cpp
   cli_run.cpp
+  cmd_fea.cpp
 )
 # Compiled into each executable with KNEERING_CLI_DRAW = 0 or 1.
 set(CLI_DUAL_SOURCES

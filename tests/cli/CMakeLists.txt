@@ -24,3 +24,5 @@ add_dependencies(test_cli_options kneering-cli kneering-cli-draw)
 # A real single-node Slurm (scripts/slurm-local.sh; root): select with `ctest -L slurm`.
 kneering_add_gtest(test_cli_slurm SOURCES test_cli_slurm.cpp LIBS kneering_test_support LABELS cli slurm)
 add_dependencies(test_cli_slurm kneering-cli kneering-cli-draw)
+kneering_add_gtest(test_cli_fea SOURCES test_cli_fea.cpp LIBS kneering_test_support nlohmann_json::nlohmann_json LABELS cli)
+add_dependencies(test_cli_fea kneering-cli)

@@ -25,3 +25,6 @@ kneering_add_gtest(test_design_slices SOURCES test_design_slices.cpp LIBS kneeri
 kneering_add_gtest(test_contour SOURCES test_contour.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_sensor_series SOURCES test_sensor_series.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_input_parsers SOURCES test_input_parsers.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_fea_closed_form SOURCES test_fea_closed_form.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_fea_mesh SOURCES test_fea_mesh.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_fea_results SOURCES test_fea_results.cpp LIBS kneering::core LABELS core)
