@@ -44,7 +44,6 @@ const char* termination_name(Termination t) {
     case Termination::Converged: return "converged";
     case Termination::NoConvergence: return "no-convergence";
     case Termination::Singular: return "singular";
-    case Termination::InvalidInput: return "invalid-input";
     default: return "not-solved";
   }
 }

@@ -36,12 +36,13 @@ struct ShootingOptions {
   bool IsValid(std::string* error) const;
 };
 
+// Invalid options or problems are not a termination: solve_rod throws
+// InvalidInput for them (docs/ARCHITECTURE.md "Outcomes: exceptions for bad input, a status for numerical failure").
 enum class Termination {
   NotSolved,     // Solve was not called
   Converged,     // ||C|| < tolerance
   NoConvergence, // max_iterations reached, or continuation step too small
   Singular,      // singular DC or the paper formulation's T11 -> -1
-  InvalidInput,  // options or problem rejected before solving
 };
 
 struct ShootingSummary {
