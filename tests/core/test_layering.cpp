@@ -97,20 +97,25 @@ TEST(Layering, SceneHasNoQtAndItsPublicHeadersNoVtk) {
 }
 
 // A quoted include is a public header (kneering/<layer>/...) or a file of
-// the same layer (beside the includer or under the layer's src/), never a
-// path into another layer.
+// the same layer (beside the includer or in one of the layer's folders),
+// never a path into another layer.
 TEST(Layering, LayersMeetOnlyThroughPublicHeaders) {
   const std::vector<fs::path> layers = {kRoot / "core", kRoot / "ui" / "state", kRoot / "ui" / "scene",
                                         kRoot / "ui" / "widgets", kRoot / "app" / "cli", kRoot / "app" / "gui"};
   int checked = 0;
   for (const fs::path& layer : layers) {
     const std::string root = fs::weakly_canonical(layer).string();
+    std::vector<fs::path> dirs = {layer};  // the layer's own include directories: its folders
+    for (const auto& e : fs::recursive_directory_iterator(layer))
+      if (e.is_directory()) dirs.push_back(e.path());
     for (const SourceLine& l : lines_under(layer)) {
       const std::string h = included_header(l.text);
       if (h.empty() || l.text.find('"') == std::string::npos || h.rfind("kneering/", 0) == 0) continue;
       ++checked;
       bool inside = false;
-      for (const fs::path& base : {l.file.parent_path(), layer / "src", layer}) {
+      std::vector<fs::path> bases = dirs;
+      bases.push_back(l.file.parent_path());
+      for (const fs::path& base : bases) {
         const fs::path p = base / h;
         if (fs::exists(p) && fs::weakly_canonical(p).string().rfind(root, 0) == 0) inside = true;
       }
