@@ -6,7 +6,7 @@
 set(KNEERING_DOC_DIR share/doc/kneering)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${KNEERING_DOC_DIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${KNEERING_DOC_DIR}/docs FILES_MATCHING PATTERN "*.md")
-foreach(examples problems motions)
+foreach(examples problems motions populations)
   if(EXISTS ${PROJECT_SOURCE_DIR}/resources/${examples})
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/${examples} DESTINATION ${KNEERING_DOC_DIR}/examples)
   endif()

@@ -45,6 +45,13 @@ set(DESIGN_SOURCES   # design review: strengths, fatigue, verdicts, design space
   src/design/assessment.cpp
   src/design/design_space.cpp
   src/design/safety_color.cpp
+  src/design/tolerance.cpp
+  src/design/sign_off.cpp
+  src/design/design_space_population.cpp
+)
+set(BODY_SOURCES     # the wearer: subjects and populations (MODEL.md §9)
+  src/body/subject.cpp
+  src/body/population_csv.cpp
 )
 set(MOTION_SOURCES   # recorded motion: readers, filters, time series
   src/motion/motion_table.cpp
@@ -58,7 +65,7 @@ set(MOTION_SOURCES   # recorded motion: readers, filters, time series
 
 add_library(kneering_core STATIC ${COMMON_SOURCES} ${KNEE_SOURCES} ${ROD_SOURCES}
                                  ${RING_SOURCES} ${SENSOR_SOURCES} ${STUDY_SOURCES}
-                                 ${DESIGN_SOURCES} ${MOTION_SOURCES})
+                                 ${DESIGN_SOURCES} ${MOTION_SOURCES} ${BODY_SOURCES})
 add_library(kneering::core ALIAS kneering_core)
 target_include_directories(kneering_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -22,6 +22,7 @@ set(CLI_LIGHT_SOURCES
   assess_table.cpp
   explore_table.cpp
   explore_maps.cpp
+  sign_off_table.cpp
   cmd_assess.cpp
 )
 # Compiled into each executable with KNEERING_CLI_DRAW = 0 or 1.

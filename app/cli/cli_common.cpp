@@ -18,14 +18,20 @@ void add_format_option(CLI::App* app, Format& format) {
 
 namespace {
 
-std::string csv_cell(const nlohmann::json& v) {
+std::string csv_cell(const nlohmann::json& v, bool quote = false) {
   if (v.is_number()) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.10g", v.get<double>());
     return buf;
   }
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
-  if (v.is_string()) return v.get<std::string>();
+  if (v.is_string()) {  // rows: RFC 4180 quotes for a comma, a quote or a newline
+    const std::string t = v.get<std::string>();
+    if (!quote || t.find_first_of(",\"\n") == std::string::npos) return t;
+    std::string q = "\"";
+    for (char c : t) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  }
   return v.dump();
 }
 
@@ -42,7 +48,7 @@ void write_table(const Table& table, Format format, std::ostream& out) {
     for (size_t i = 0; i < table.columns.size(); ++i) out << (i ? "," : "") << table.columns[i];
     out << "\n";
     for (const auto& row : table.rows) {
-      for (size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << csv_cell(row[i]);
+      for (size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << csv_cell(row[i], true);
       out << "\n";
     }
     for (const auto& [key, value] : table.summary.items()) out << "# " << key << "=" << csv_cell(value) << "\n";
@@ -131,6 +137,41 @@ KneeGeometry knee_geometry(const KneeGeometryCliOptions& o, KneeGeometry g) {
   g.x0 = mm_to_m(o.x0_mm);
   g.validate();
   return g;
+}
+
+void add_subject_options(CLI::App* app, SubjectCliOptions& o, bool body) {
+  const std::string g = "Subject (MODEL.md §9)";
+  app->add_option("--height-m", o.height_m, "wearer's height H, m [0.5, 2.5]; r0 scales with H / 1.645 m")
+      ->capture_default_str()->group(g);
+  app->add_option_function<double>("--knee-scale", [&o](double v) { o.knee_scale = v; },
+                                   "knee scale k: every knee length times k [0.5, 2] (default H / 1.645 m)")
+      ->group(g);
+  if (!body) return;
+  app->add_option("--body-mass-kg", o.body_mass_kg, "wearer's body mass M, kg [10, 300]; m = 3.62 kg * M / 59.3 kg")
+      ->capture_default_str()->group(g);
+  app->add_option_function<double>("--shank-mass-kg", [&o](double v) { o.shank_mass_kg = v; },
+                                   "lower leg + foot mass m, kg [0.001, 100] (wins over --body-mass-kg)")
+      ->group(g);
+  app->add_option_function<double>("--r0-mm", [&o](double v) { o.r0_mm = v; },
+                                   "knee to the leg's mass centre r0, mm [1, 2000] (wins over --height-m)")
+      ->group(g);
+}
+
+Subject subject(const SubjectCliOptions& o) {
+  require_in_range("--height-m", o.height_m, 0.5, 2.5, "m");
+  require_in_range("--body-mass-kg", o.body_mass_kg, 10, 300, "kg");
+  if (o.knee_scale) require_in_range("--knee-scale", *o.knee_scale, 0.5, 2);
+  if (o.shank_mass_kg) require_in_range("--shank-mass-kg", *o.shank_mass_kg, 1e-3, 100, "kg");
+  if (o.r0_mm) require_in_range("--r0-mm", *o.r0_mm, 1, 2000, "mm");
+  Subject s;
+  s.name = "subject";
+  s.height = o.height_m;
+  s.body_mass = o.body_mass_kg;
+  s.knee_scale = o.knee_scale;
+  s.shank_mass = o.shank_mass_kg;
+  if (o.r0_mm) s.r0 = mm_to_m(*o.r0_mm);
+  s.validate();
+  return s;
 }
 
 void add_ring_options(CLI::App* app, RingCliOptions& o) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "kneering/body/subject.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/ring/ring.hpp"
 
@@ -73,6 +74,18 @@ struct KneeGeometryCliOptions {
 void add_knee_geometry_options(CLI::App* app, KneeGeometryCliOptions& o);
 // base with the given sizes; throws InvalidInput naming the flag and its range.
 KneeGeometry knee_geometry(const KneeGeometryCliOptions& o, KneeGeometry base = {});
+
+// The wearer (MODEL.md §9); defaults are the paper's subject.
+struct SubjectCliOptions {
+  double height_m = kReferenceHeight;
+  double body_mass_kg = kReferenceBodyMass;
+  std::optional<double> knee_scale, shank_mass_kg, r0_mm;
+};
+// Group "Subject": --height-m, --knee-scale and, with body, --body-mass-kg,
+// --shank-mass-kg, --r0-mm (commands that use the leg's mass).
+void add_subject_options(CLI::App* app, SubjectCliOptions& o, bool body = true);
+// Throws InvalidInput naming the flag and its range.
+Subject subject(const SubjectCliOptions& o);
 
 struct RingCliOptions {
   std::string material = "steel";

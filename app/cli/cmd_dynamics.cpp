@@ -19,6 +19,7 @@ struct DynamicsOptions {
   double omega = LegBody{}.omega;
   Format format = Format::Csv;
   RingCliOptions ring_options;
+  SubjectCliOptions subject;
   CLI::App* app = nullptr;
 };
 
@@ -32,7 +33,9 @@ void refuse_ring_options_without_ring(const DynamicsOptions& o) {
 
 // The ring loads at every theta, or exit 3 naming the angle and the residual.
 bool solve_ring(const DynamicsOptions& o, const std::vector<double>& thetas, std::vector<RingSolution>& out) {
-  const RingModel model(ring_design(o.ring_options), shooting_options(o.ring_options), formulation(o.ring_options));
+  RingDesign design = ring_design(o.ring_options);
+  design.knee_geometry = subject_knee(design.knee_geometry, subject(o.subject));
+  const RingModel model(design, shooting_options(o.ring_options), formulation(o.ring_options));
   std::vector<double> rad(thetas.size());
   std::transform(thetas.begin(), thetas.end(), rad.begin(), deg_to_rad);
   out = model.sweep(rad);
@@ -52,8 +55,9 @@ int run_dynamics(const DynamicsOptions& o) {
   const KneeJoint joint = knee_joint_from_string(o.ring_options.knee);
   const bool ring = o.ring == "on";
   if (!ring) refuse_ring_options_without_ring(o);
-  const KneeGeometry g = knee_geometry(o.ring_options.geometry);
-  LegBody body;
+  const Subject who = subject(o.subject);
+  const KneeGeometry g = subject_knee(knee_geometry(o.ring_options.geometry), who);
+  LegBody body = subject_body(LegBody{}, who);
   body.omega = o.omega;
 
   std::vector<RingSolution> solutions;
@@ -111,6 +115,7 @@ Command register_dynamics(CLI::App& app) {
   sub->add_option("--omega-rad-s", o->omega, "flexion rate omega, rad/s [-100, 100]")->capture_default_str();
   add_format_option(sub, o->format);
   add_ring_options(sub, o->ring_options);
+  add_subject_options(sub, o->subject);
   return {sub, [o] { return run_dynamics(*o); }};
 }
 

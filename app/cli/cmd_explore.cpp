@@ -16,7 +16,9 @@
 #include "explore_table.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
+#include "kneering/design/design_space_population.hpp"
 #include "output_files.hpp"
+#include "sign_off_table.hpp"
 #if KNEERING_CLI_DRAW
 #include "headless_render.hpp"
 #endif
@@ -41,6 +43,9 @@ struct ExploreArgs {
   std::optional<int> jobs;  // not given: all cores
   bool no_maps = false;
   std::optional<double> current_aspect, current_h_mm;
+  SubjectCliOptions subject;
+  std::optional<std::string> population;  // MODEL.md §9: each design's worst subject
+  CLI::App* app = nullptr;
 };
 
 // "A:B:STEP" or "a,b,c" (each item a number or a range), each within [lo, hi].
@@ -128,13 +133,29 @@ int run_explore(const ExploreArgs& a) {
   }
   o.assess = assess_options(a.assess, formulation(a.ring));
   o.jobs = a.jobs.value_or(0);  // ExploreOptions: 0 = all cores
+  std::vector<Subject> subjects;
+  if (a.population) {
+    for (const CLI::Option* opt : a.app->get_options())
+      if (opt->get_group().rfind("Subject", 0) == 0 && opt->count() > 0)
+        throw InvalidInput(opt->get_name() + " describes one wearer; with --population give the subjects in the file");
+    for (const SignOffSubject& s : read_population(*a.population)) {
+      if (s.motion)
+        std::cerr << "kneering-cli: warning: explore: subject '" << s.subject.name
+                  << "': its motion is not used (explore reviews the flexion cycle)\n";
+      subjects.push_back(s.subject);
+    }
+  } else {
+    const Subject who = subject(a.subject);
+    o.base.knee_geometry = subject_knee(o.base.knee_geometry, who);
+    o.assess.body = subject_body(o.assess.body, who);
+  }
 
   g_interrupted = false;
   auto* previous = std::signal(SIGINT, on_sigint);
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
   bool printed = false;
-  const ExploreResult r = explore_design_space(grid, o, [&](int done, int total) {
+  const auto on_progress = [&](int done, int total) {
     if (g_interrupted) return false;
     const auto now = std::chrono::steady_clock::now();
     const double elapsed = std::chrono::duration<double>(now - t0).count();
@@ -146,14 +167,35 @@ int run_explore(const ExploreArgs& a) {
       printed = true;
     }
     return true;
-  });
+  };
+  std::vector<std::string> governing;
+  ExploreResult r;
+  if (a.population) {
+    PopulationExploreResult p = explore_population(grid, o, subjects, [&](int k, int done, int total) {
+      return on_progress(k * total + done, static_cast<int>(subjects.size()) * total);
+    });
+    r = std::move(p.worst);
+    governing = std::move(p.governing);
+  } else {
+    r = explore_design_space(grid, o, on_progress);
+  }
   std::signal(SIGINT, previous);
   if (printed) std::cerr << "\n";
   if (r.cancelled || g_interrupted) {
     std::cerr << "kneering-cli: explore interrupted; nothing written\n";
     return kExitInterrupted;
   }
-  const std::string text = designs_csv(r);
+  std::string text;
+  if (a.population) {  // designs.csv with the subject that governs each design
+    Table t = designs_table(r);
+    t.columns.push_back("governing_subject");
+    for (size_t i = 0; i < t.rows.size(); ++i) t.rows[i].push_back(governing[i]);
+    std::ostringstream csv;
+    write_table(t, Format::Csv, csv);
+    text = csv.str();
+  } else {
+    text = designs_csv(r);
+  }
   std::vector<std::pair<std::string, std::vector<unsigned char>>> files{
       {csv_path, std::vector<unsigned char>(text.begin(), text.end())}};
 #if KNEERING_CLI_DRAW
@@ -202,6 +244,12 @@ Command register_explore(CLI::App& app) {
                                    "b/h of the design to mark on the maps")->group(g);
   sub->add_option_function<double>("--current-h-mm", [args](double v) { args->current_h_mm = v; },
                                    "h of the design to mark on the maps, mm")->group(g);
+  add_subject_options(sub, args->subject);
+  sub->add_option_function<std::string>("--population", [args](const std::string& v) { args->population = v; },
+                                        "CSV of subjects (as assess): each design's worst subject over the flexion "
+                                        "cycle; designs.csv gains governing_subject")
+      ->group("Population (MODEL.md §9)");
+  args->app = sub;
   return {sub, [args] { return run_explore(*args); }};
 }
 

@@ -32,6 +32,7 @@ struct GaitArgs {
   std::optional<std::string> out;
   Format format = Format::Csv;
   RingCliOptions ring;
+  SubjectCliOptions subject;
 };
 
 double mpa(double pa) { return pa * 1e-6; }
@@ -122,11 +123,14 @@ int run_gait_command(const GaitArgs& a) {
                        format_number(0.5 / m.dt) + ") Hz: below the Nyquist frequency of the " +
                        format_number(1 / m.dt) + " Hz samples of '" + a.motion + "' (0 = off)");
   require_in_range("--shank-inertia-kgm2", a.shank_inertia, 0, 10, "kg m^2");
-  const RingDesign d = ring_design(a.ring);
+  const Subject who = subject(a.subject);
+  RingDesign d = ring_design(a.ring);
+  d.knee_geometry = subject_knee(d.knee_geometry, who);
   const RingModel model(d, shooting_options(a.ring), formulation(a.ring));
   GaitOptions go;
   go.lowpass_hz = a.lowpass_hz;
-  go.shank_inertia = a.shank_inertia;
+  go.shank_inertia = subject_inertia(a.shank_inertia, who);  // I_G scales as M H^2 (§9)
+  go.body = subject_body(LegBody{}, who);
   const GaitResult g = run_gait(m, model, go);
   const Table t = gait_table(g, m, d, ro.out_of_range == OutOfRange::Flag);
   std::ostringstream out;
@@ -171,6 +175,7 @@ Command register_gait(CLI::App& app) {
   add_format_option(sub, a->format);
   a->ring.knee = "bio";  // the wearer's knee: Model 3 with the offsets (9)
   add_ring_options(sub, a->ring);
+  add_subject_options(sub, a->subject);
   return {sub, [a] {
 #if !KNEERING_CLI_DRAW
             if (a->out) delegate_to_draw_executable();

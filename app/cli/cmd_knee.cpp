@@ -19,6 +19,7 @@ struct KneeOptions {
   Format format = Format::Csv;
   CLI::Option* theta_t_option = nullptr;
   KneeGeometryCliOptions geometry;
+  SubjectCliOptions subject;  // --height-m, --knee-scale
 };
 
 int run_knee(const KneeOptions& o) {
@@ -30,7 +31,7 @@ int run_knee(const KneeOptions& o) {
     throw InvalidInput("--theta-t-deg applies to --model 1 only (got --model " + o.model + ")");
   KneeGeometry g;
   g.theta_t = deg_to_rad(o.theta_t_deg);
-  g = knee_geometry(o.geometry, g);
+  g = subject_knee(knee_geometry(o.geometry, g), subject(o.subject));
 
   Table t;
   t.columns = {"theta_deg", "contact_mm", "s_roll_mm", "s_slide_mm", "h_mm",
@@ -72,6 +73,7 @@ Command register_knee(CLI::App& app) {
                           ->capture_default_str();
   sub->add_option("--omega-rad-s", o->omega, "flexion rate omega, rad/s [-100, 100]")->capture_default_str();
   add_knee_geometry_options(sub, o->geometry);
+  add_subject_options(sub, o->subject, false);
   add_format_option(sub, o->format);
   return {sub, [o] { return run_knee(*o); }};
 }

@@ -18,6 +18,7 @@ namespace kneering::cli {
 namespace {
 
 struct RingArgs {
+  SubjectCliOptions subject;  // --height-m, --knee-scale: the bio knee's offsets (9)
   std::string theta = "0:120:5";
   RingCliOptions ring;
   Format format = Format::Csv;
@@ -102,7 +103,8 @@ void write_atomically(const std::string& path, const std::string& text) {
 
 int run_ring(const RingArgs& a) {
   const std::vector<double> deg = parse_range_deg(a.theta, "--theta-deg");
-  const RingDesign design = ring_design(a.ring);
+  RingDesign design = ring_design(a.ring);
+  design.knee_geometry = subject_knee(design.knee_geometry, subject(a.subject));
   const RingModel model(design, shooting_options(a.ring), formulation(a.ring));
   std::vector<double> thetas;
   for (double d : deg) thetas.push_back(deg_to_rad(d));
@@ -133,6 +135,7 @@ Command register_ring(CLI::App& app) {
   sub->add_option("--shape-out", args->shape_out,
                   "also write the deformed centreline and frames of every theta to this CSV file");
   add_ring_options(sub, args->ring);
+  add_subject_options(sub, args->subject, false);
   return {sub, [args] { return run_ring(*args); }};
 }
 

@@ -25,6 +25,7 @@ struct SensorArgs {
   std::string out_of_range = "error";
   Format format = Format::Csv;
   RingCliOptions ring;
+  SubjectCliOptions subject;
   // The time series (a t_s column): issue 10, motion/sensor_series.hpp.
   double resolution_mm = 0.01;
   double lowpass_hz = kDefaultLowpassHz;
@@ -70,7 +71,8 @@ int run_sensor_series(const SensorArgs& a, const Sensor& sensor, const SensorOpt
   SensorSeriesOptions o;
   o.resolution = mm_to_m(a.resolution_mm);
   o.lowpass_hz = a.lowpass_hz;
-  o.shank_inertia = a.shank_inertia;
+  o.shank_inertia = subject_inertia(a.shank_inertia, subject(a.subject));  // I_G scales as M H^2 (§9)
+  o.body = subject_body(LegBody{}, subject(a.subject));
   o.flag_out_of_range = a.out_of_range == "flag";
   std::vector<SensorSeriesSample> est;
   try {
@@ -116,7 +118,10 @@ int run_sensor_series(const SensorArgs& a, const Sensor& sensor, const SensorOpt
 int run_sensor(const SensorArgs& a, bool from_csv) {
   const std::vector<Measurement> data = from_csv ? read_xe_csv(a.xe_csv) : std::vector<Measurement>{{{}, a.xe_mm, 0}};
   const SensorOptions cal = calibration_options(a.calibration);
-  const Sensor sensor(ring_design(a.ring), LegBody{}, shooting_options(a.ring), formulation(a.ring), cal);
+  const Subject who = subject(a.subject);
+  RingDesign design = ring_design(a.ring);
+  design.knee_geometry = subject_knee(design.knee_geometry, who);
+  const Sensor sensor(design, subject_body(LegBody{}, who), shooting_options(a.ring), formulation(a.ring), cal);
   const bool has_t = from_csv && data.front().t_s.has_value();
   // Rates need 4 samples (motion/rates.hpp); shorter series keep the per-reading output.
   if (has_t && data.size() >= 4) return run_sensor_series(a, sensor, cal, data);
@@ -195,6 +200,7 @@ Command register_sensor(CLI::App& app) {
   add_format_option(sub, args->format);
   args->ring.knee = "bio";  // the paper's application: the ring on the bio-joint (Example 2)
   add_ring_options(sub, args->ring);
+  add_subject_options(sub, args->subject);
   return {sub, [args, xe, csv] {
             if (!*xe && !*csv) throw InvalidInput("sensor needs --xe-mm V or --xe-csv FILE");
             try {

@@ -17,3 +17,5 @@ kneering_add_gtest(test_cli_input_files SOURCES test_cli_input_files.cpp LIBS kn
 add_dependencies(test_cli_input_files kneering-cli)
 kneering_add_gtest(test_cli_gait SOURCES test_cli_gait.cpp LIBS kneering_test_support nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(test_cli_gait kneering-cli)
+kneering_add_gtest(test_cli_sign_off SOURCES test_cli_sign_off.cpp LIBS kneering_test_support nlohmann_json::nlohmann_json LABELS cli)
+add_dependencies(test_cli_sign_off kneering-cli)

@@ -23,3 +23,6 @@ kneering_add_gtest(test_gait SOURCES test_gait.cpp LIBS kneering::core LABELS co
 kneering_add_gtest(test_design_space SOURCES test_design_space.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_sensor_series SOURCES test_sensor_series.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_input_parsers SOURCES test_input_parsers.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_subject SOURCES test_subject.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_population_csv SOURCES test_population_csv.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_sign_off SOURCES test_sign_off.cpp LIBS kneering::core LABELS core)

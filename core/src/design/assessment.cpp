@@ -157,7 +157,11 @@ void summarize_assessment(DesignAssessment& a) {
   a.fatigue_safety_factor = a.fatigue.safety_factor;
   a.winkler_factor = winkler_inner_factor(d.R, d.b);
   a.warnings = validity_warnings(d, a.peak_strain);
+  assessment_verdict(a);
+}
 
+void assessment_verdict(DesignAssessment& a) {
+  const double target = a.safety_target;
   a.criteria.clear();
   a.criteria.push_back({"strength", a.yield_safety_factor, verdict_for(a.yield_safety_factor, target), true,
                         "n_y = sigma_y / peak von Mises bound sqrt(sigma^2 + 3 tau^2) over the ring, minimum over "

@@ -121,5 +121,8 @@ DesignAssessment assess_design(const RingDesign& design, const AssessOptions& op
 // The summary numbers from rows already filled (theta, Xe, dXe_dtheta,
 // stresses, forces): used by assess_design and by the design-space scaling.
 void summarize_assessment(DesignAssessment& a);
+// The criteria and the verdict from the summary numbers (the last step of
+// summarize_assessment; sign-off calls it after replacing them by a motion's).
+void assessment_verdict(DesignAssessment& a);
 
 }  // namespace kneering
