@@ -1,9 +1,9 @@
 # tests/gui (label "gui"): the Qt-free design state and sweep, and the window
 # driven by QTest under Xvfb (PLATFORM.md: the offscreen platform has no OpenGL here).
-kneering_add_gtest(test_design_state SOURCES test_design_state.cpp test_sweep_data.cpp test_review.cpp
+kneering_add_gtest(test_design_state SOURCES test_design_state.cpp test_sweep_data.cpp test_review.cpp test_sign_off_state.cpp
                    LIBS kneering::state LABELS gui)
 kneering_add_gtest(test_gui_window
-  SOURCES gui_test_main.cpp test_main_window.cpp test_session.cpp test_screenshot.cpp test_gl_host.cpp test_review_window.cpp test_startup_session.cpp test_gui_robustness.cpp
+  SOURCES gui_test_main.cpp test_main_window.cpp test_session.cpp test_screenshot.cpp test_gl_host.cpp test_review_window.cpp test_startup_session.cpp test_gui_robustness.cpp test_sign_off_window.cpp
   LIBS kneering::widgets kneering_test_support Qt6::Test
   LABELS gui
   XVFB)

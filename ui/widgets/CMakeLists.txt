@@ -20,6 +20,8 @@ set(KNEERING_WIDGETS_HEADERS
   include/kneering/widgets/view_area.hpp
   include/kneering/widgets/knee_view_widget.hpp
   include/kneering/widgets/animation_export.hpp
+  include/kneering/widgets/sign_off_panel.hpp
+  include/kneering/widgets/population_panel.hpp
 )
 add_library(kneering_widgets STATIC
   ${KNEERING_WIDGETS_HEADERS}
@@ -45,6 +47,9 @@ add_library(kneering_widgets STATIC
   src/view_area.cpp
   src/knee_view_widget.cpp
   src/animation_export.cpp
+  src/sign_off_panel.cpp
+  src/population_panel.cpp
+  src/main_window_sign_off.cpp
 )
 add_library(kneering::widgets ALIAS kneering_widgets)
 target_include_directories(kneering_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -99,6 +99,14 @@ void DesignState::validate() const {
   require_in_range("thickness scale", view.thickness_scale, 1, 50);
   require_in_range("sweep step", sweep.step_deg, 0.5, 20, "deg");
   require_in_range("flexion rate omega", omega_rad_s, -100, 100, "rad/s");
+  require_in_range("height", subject.height_m, 0.5, 2.5, "m");
+  require_in_range("body mass", subject.body_mass_kg, 10, 300, "kg");
+  if (subject.knee_scale) require_in_range("knee scale", *subject.knee_scale, 0.5, 2);
+  require_in_range("tolerance on h", tolerances.h_mm, 0, h_mm / 2, "mm");
+  require_in_range("tolerance on b", tolerances.b_mm, 0, b_mm() / 2, "mm");
+  require_in_range("tolerance on R", tolerances.R_mm, 0, R_mm / 2, "mm");
+  require_in_range("tolerance on E", tolerances.E_pct, 0, 50, "%");
+  require_in_range("tolerance on yield strength", tolerances.yield_pct, 0, 50, "%");
   require_in_range("flexion acceleration alpha", alpha_rad_s2, -1e5, 1e5, "rad/s^2");
 }
 
@@ -113,8 +121,34 @@ RingDesign DesignState::ring_design() const {
   d.knee = ring_joint();
   d.offsets = offsets;
   d.self_weight = self_weight;
+  d.knee_geometry = subject_knee(d.knee_geometry, subject.value());
   d.validate();
   return d;
+}
+
+LegBody DesignState::leg_body() const {
+  LegBody b = subject_body(LegBody{}, subject.value());
+  b.omega = omega_rad_s;
+  return b;
+}
+
+Subject SubjectSettings::value() const {
+  Subject s;
+  s.name = name;
+  s.height = height_m;
+  s.body_mass = body_mass_kg;
+  s.knee_scale = knee_scale;
+  return s;
+}
+
+ToleranceBox ToleranceSettings::box() const {
+  ToleranceBox t;
+  t.h = mm_to_m(h_mm);
+  t.b = mm_to_m(b_mm);
+  t.R = mm_to_m(R_mm);
+  t.E = E_pct / 100;
+  t.yield = yield_pct / 100;
+  return t;
 }
 
 ShootingOptions DesignState::shooting_options() const {
@@ -133,7 +167,7 @@ ShootingOptions DesignState::shooting_options() const {
 bool same_ring_problem(const DesignState& a, const DesignState& b) {
   auto key = [](const DesignState& s) {
     return std::tie(s.material, s.custom, s.aspect, s.h_mm, s.R_mm, s.offsets, s.torsion, s.self_weight,
-                    s.solver);
+                    s.solver, s.subject);
   };
   return key(a) == key(b) && a.ring_joint() == b.ring_joint();
 }

@@ -127,6 +127,14 @@ ordered_json to_json(const DesignState& s) {
                  {"theta_step_deg", s.review.theta_step_deg},
                  {"safety_target", s.review.safety_target},
                  {"sensor_resolution_mm", s.review.sensor_resolution_mm}};
+  // The wearer and the tolerances (MODEL.md §9); optional on reading (older sessions).
+  ordered_json subject = {{"height_m", s.subject.height_m}, {"body_mass_kg", s.subject.body_mass_kg}};
+  if (s.subject.knee_scale) subject["knee_scale"] = *s.subject.knee_scale;
+  if (!s.subject.name.empty()) subject["name"] = s.subject.name;
+  j["subject"] = subject;
+  j["tolerances"] = {{"h_mm", s.tolerances.h_mm},     {"b_mm", s.tolerances.b_mm},
+                     {"R_mm", s.tolerances.R_mm},     {"E_pct", s.tolerances.E_pct},
+                     {"yield_pct", s.tolerances.yield_pct}};
   return j;
 }
 
@@ -197,6 +205,20 @@ DesignState from_json(const json& j) {
   review.get("safety_target", s.review.safety_target);
   review.get("sensor_resolution_mm", s.review.sensor_resolution_mm);
   review.finish();
+  Reader subject = top.child("subject");
+  subject.get("name", s.subject.name);
+  subject.get("height_m", s.subject.height_m);
+  subject.get("body_mass_kg", s.subject.body_mass_kg);
+  double k = 0;
+  if (subject.get("knee_scale", k)) s.subject.knee_scale = k;
+  subject.finish();
+  Reader tol = top.child("tolerances");
+  tol.get("h_mm", s.tolerances.h_mm);
+  tol.get("b_mm", s.tolerances.b_mm);
+  tol.get("R_mm", s.tolerances.R_mm);
+  tol.get("E_pct", s.tolerances.E_pct);
+  tol.get("yield_pct", s.tolerances.yield_pct);
+  tol.finish();
   top.finish();
   try {
     s.validate();

@@ -61,7 +61,7 @@ AssessOptions assessment_options(const DesignState& s) {
   o.formulation = s.solver.formulation;
   // The paper's constant-rate leg (Table 4): the review is of the design, not
   // of a played motion's frame.
-  o.body = LegBody{};
+  o.body = subject_body(LegBody{}, s.subject.value());  // the subject's leg (MODEL.md §9)
   o.validate();
   return o;
 }
@@ -150,9 +150,54 @@ VerdictData verdict_from(const DesignAssessment& a, double theta_step_deg) {
   return v;
 }
 
+namespace {
+
+// The verdict over the corners of s's tolerance box (MODEL.md §9): every
+// number the worst corner's, and which corner governs.
+VerdictData tolerance_verdict(const DesignState& s, const AssessOptions& options, const ReviewProgress& progress) {
+  SignOffOptions so;
+  so.assess = options;  // already the subject's leg
+  so.solver = s.shooting_options();
+  so.tolerances = s.tolerances.box();
+  Subject as_is;  // ring_design() and options carry the subject already: the identity mapping
+  as_is.name = s.subject.name;
+  const std::vector<SignOffSubject> one{{as_is, std::nullopt}};
+  int total_cases = 1;
+  const auto cases = sign_off_cases(s.ring_design(), one, so, [&](int done, int total) {
+    total_cases = total;
+    return !progress || progress(done, total);
+  });
+  if (static_cast<int>(cases.size()) < total_cases) {
+    DesignAssessment cancelled;
+    cancelled.failure = "cancelled";
+    return verdict_from(cancelled, s.review.theta_step_deg);
+  }
+  for (const SignOffCase& c : cases)
+    if (!c.assessment.solved) {
+      VerdictData v = verdict_from(c.assessment, s.review.theta_step_deg);
+      v.message = "corner " + c.corner + ": " + v.message;
+      return v;
+    }
+  std::vector<const DesignAssessment*> all;
+  for (const SignOffCase& c : cases) all.push_back(&c.assessment);
+  VerdictData v = verdict_from(worst_assessment(all), s.review.theta_step_deg);
+  const WorstCase w = worst_case(cases);
+  v.governing_corner = cases[w.governing].corner;
+  v.governing = "Worst of " + std::to_string(cases.size()) + " tolerance corners; verdict governed by " +
+                cases[w.governing].corner + "; n_y worst at " + cases[w.index[0]].corner;
+  return v;
+}
+
+}  // namespace
+
 VerdictData compute_verdict(const DesignState& s, const ReviewProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
   const AssessOptions options = assessment_options(s);
+  if (!s.tolerances.empty()) {
+    VerdictData v = tolerance_verdict(s, options, progress);
+    v.wall_time_s = seconds_since(start);
+    return v;
+  }
   const DesignAssessment a = assess_design(s.ring_design(), options, s.shooting_options(), progress);
   VerdictData v = verdict_from(a, s.review.theta_step_deg);
   v.wall_time_s = seconds_since(start);
@@ -222,13 +267,14 @@ DesignSpace compute_design_space(const DesignState& s, const ReviewProgress& pro
 
 bool same_design_space(const DesignState& a, const DesignState& b) {
   auto key = [](const DesignState& s) {
-    return std::tie(s.material, s.custom, s.strength, s.R_mm, s.offsets, s.torsion, s.self_weight, s.solver, s.review);
+    return std::tie(s.material, s.custom, s.strength, s.R_mm, s.offsets, s.torsion, s.self_weight, s.solver, s.review,
+                    s.subject);
   };
   return key(a) == key(b) && a.ring_joint() == b.ring_joint();
 }
 
 bool same_verdict(const DesignState& a, const DesignState& b) {
-  return same_design_space(a, b) && a.aspect == b.aspect && a.h_mm == b.h_mm;
+  return same_design_space(a, b) && a.aspect == b.aspect && a.h_mm == b.h_mm && a.tolerances == b.tolerances;
 }
 
 }  // namespace kneering::state

@@ -23,8 +23,8 @@ SweepData compute_sweep(const DesignState& s, const SweepProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
   const RingDesign design = s.ring_design();
   const RingModel model(design, s.shooting_options(), s.solver.formulation);
-  const KneeGeometry geom;
-  const LegBody body;
+  const KneeGeometry geom = design.knee_geometry;  // the subject's knee (MODEL.md §9)
+  const LegBody body = subject_body(LegBody{}, s.subject.value());
   SweepData d;
   d.theta_deg = sweep_grid_deg(s.sweep.step_deg);
   std::vector<double> thetas;

@@ -21,8 +21,10 @@
 #include "kneering/widgets/design_space_view.hpp"
 #include "kneering/widgets/knee_view_widget.hpp"
 #include "kneering/widgets/plots_view.hpp"
+#include "kneering/widgets/population_panel.hpp"
 #include "kneering/widgets/readouts_panel.hpp"
 #include "kneering/widgets/ring_view.hpp"
+#include "kneering/widgets/sign_off_panel.hpp"
 #include "kneering/widgets/timeline_bar.hpp"
 #include "kneering/widgets/verdict_panel.hpp"
 
@@ -42,6 +44,7 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   view_->setObjectName("ring_view");
   build_docks();
   build_review_docks();  // verdict, design space (main_window_review.cpp)
+  build_sign_off_docks();  // subject, tolerances, population (main_window_sign_off.cpp)
   build_central();  // the views, the timeline (main_window_playback.cpp)
   build_status_bar();
   build_menus();
@@ -186,6 +189,8 @@ void MainWindow::on_state_changed(const state::DesignState& s) {
   const bool camera = state_.view.camera != s.view.camera;
   state_ = s;
   verdict_->set_state(s);  // both skip edits that do not change their result
+  if (sign_off_) sign_off_->set_state(s);
+  if (population_) population_->set_state(s);
   space_->set_state(s);
   apply_presentation();
   last_request_ = worker_->request(s);

@@ -130,6 +130,8 @@ void MainWindow::on_controls_changed(state::DesignState s) {
   s.view.presentation = state_.view.presentation;
   s.omega_rad_s = state_.omega_rad_s;
   s.alpha_rad_s2 = state_.alpha_rad_s2;
+  s.subject = state_.subject;  // not in the Design controls: the Subject dock's (main_window_sign_off.cpp)
+  s.tolerances = state_.tolerances;
   if (playback_->playing() && s.theta_deg != state_.theta_deg) playback_->pause();  // the user took the slider
   on_state_changed(s);
 }

@@ -57,9 +57,8 @@ SolveResult SolveWorker::solve_now(const state::DesignState& s, const RingSoluti
     if (!model) model = &own.emplace(s.ring_design(), s.shooting_options(), s.solver.formulation);
     s.validate();
     const double theta = s.theta_rad();
-    const KneeGeometry geom;
-    LegBody body;
-    body.omega = s.omega_rad_s;  // the paper's 1.57 rad/s, or the played motion's rate
+    const KneeGeometry geom = model->design().knee_geometry;  // the subject's knee (MODEL.md §9)
+    const LegBody body = s.leg_body();  // the subject's leg; omega: 1.57 rad/s, or the played motion's rate
     r.knee = knee_kinematics(s.knee_model, theta, geom, body.omega);
     const FlexionState flexion{theta, s.omega_rad_s, s.alpha_rad_s2};  // (6a'-c'); (6a-c) at alpha = 0
     r.without_ring = inverse_dynamics(s.ring_joint(), flexion, geom, body);

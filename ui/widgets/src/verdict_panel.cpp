@@ -78,6 +78,11 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent), runner_(new Revie
   warnings_->setStyleSheet(QStringLiteral("color: #a64b00;"));
   warnings_->hide();
   layout->addWidget(warnings_);
+  governs_ = new QLabel;  // which subject / tolerance corner governs (MODEL.md §9)
+  governs_->setObjectName("verdict_governs");
+  governs_->setWordWrap(true);
+  governs_->hide();
+  layout->addWidget(governs_);
   status_ = new QLabel;
   status_->setObjectName("verdict_status");
   status_->setStyleSheet(QStringLiteral("color: #666666;"));
@@ -158,6 +163,7 @@ void VerdictPanel::show_verdict(std::shared_ptr<const state::VerdictData> v, con
   for (const std::string& line : v->warnings) w << QStringLiteral("⚠ ") + QString::fromStdString(line);
   warnings_->setText(w.join('\n'));
   warnings_->setVisible(!w.isEmpty());
+  show_governs();
   status_->setText(tr("%1, θ %2–%3° by %4°, target %5 (%6 ms)")
                        .arg(QString::fromStdString(s.material))
                        .arg(s.review.theta_min_deg)
@@ -189,5 +195,22 @@ QString VerdictPanel::tooltip(const QString& key) const {
   return {};
 }
 QString VerdictPanel::overall_text() const { return overall_->text(); }
+
+void VerdictPanel::set_population_note(const QString& note) {
+  population_note_ = note;
+  show_governs();
+}
+
+QString VerdictPanel::governs_text() const { return governs_->isVisible() ? governs_->text() : QString(); }
+
+void VerdictPanel::show_governs() {
+  QStringList lines;
+  if (shown_state_ && !shown_state_->subject.name.empty())
+    lines << tr("Subject: %1").arg(QString::fromStdString(shown_state_->subject.name));
+  if (shown_ && !shown_->governing.empty()) lines << QString::fromStdString(shown_->governing);
+  if (!population_note_.isEmpty()) lines << population_note_;
+  governs_->setText(lines.join('\n'));
+  governs_->setVisible(!lines.isEmpty());
+}
 
 }  // namespace kneering::widgets

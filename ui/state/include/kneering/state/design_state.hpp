@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "kneering/body/subject.hpp"
+#include "kneering/design/tolerance.hpp"
 #include "kneering/knee/knee_kinematics.hpp"
 #include "kneering/ring/ring.hpp"
 
@@ -78,6 +80,25 @@ struct SweepSettings {
   friend bool operator==(const SweepSettings&, const SweepSettings&) = default;
 };
 
+// The wearer (MODEL.md §9); the defaults are the paper's subject.
+struct SubjectSettings {
+  std::string name;                       // from a population row, or empty
+  double height_m = kReferenceHeight;     // [0.5, 2.5]
+  double body_mass_kg = kReferenceBodyMass;  // [10, 300]
+  std::optional<double> knee_scale;       // [0.5, 2]; default H / 1.645 m
+  Subject value() const;
+  friend bool operator==(const SubjectSettings&, const SubjectSettings&) = default;
+};
+
+// Symmetric manufacturing tolerances of the verdict (MODEL.md §9); all zero: nominal only.
+struct ToleranceSettings {
+  double h_mm = 0, b_mm = 0, R_mm = 0;    // [0, half the nominal]
+  double E_pct = 0, yield_pct = 0;        // [0, 50]
+  bool empty() const { return h_mm == 0 && b_mm == 0 && R_mm == 0 && E_pct == 0 && yield_pct == 0; }
+  ToleranceBox box() const;
+  friend bool operator==(const ToleranceSettings&, const ToleranceSettings&) = default;
+};
+
 struct DesignState {
   double theta_deg = 30.0;       // flexion, [0, 120] deg
   std::string material = "steel";  // material_names()
@@ -94,6 +115,8 @@ struct DesignState {
   ViewSettings view;
   SweepSettings sweep;
   ReviewSettings review;
+  SubjectSettings subject;       // the wearer: knee scale and leg (ring_design, leg_body)
+  ToleranceSettings tolerances;  // the verdict's tolerance box
   // Flexion rate and acceleration of the inverse dynamics (MODEL.md §4): the
   // paper's constant rate unless a motion is played. Not saved in sessions.
   double omega_rad_s = LegBody{}.omega;
@@ -109,7 +132,9 @@ struct DesignState {
   // Throws InvalidInput naming the first setting out of range and the range.
   void validate() const;
   // The core's inputs. Both validate first (throw InvalidInput).
-  RingDesign ring_design() const;
+  RingDesign ring_design() const;  // with the subject's knee (subject_knee)
+  // The subject's leg (subject_body) with omega_rad_s.
+  LegBody leg_body() const;
   ShootingOptions shooting_options() const;
 
   friend bool operator==(const DesignState&, const DesignState&) = default;

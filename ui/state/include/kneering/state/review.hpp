@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "kneering/design/assessment.hpp"
+#include "kneering/design/design_space_population.hpp"
+#include "kneering/design/sign_off.hpp"
 #include "kneering/state/design_state.hpp"
 
 namespace kneering::state {
@@ -35,13 +37,17 @@ struct VerdictData {
   double theta_max_safe_deg = 0;     // largest theta with n_y >= target (NaN: none)
   std::string message;               // empty, or why there is no verdict (solve failed, ...)
   double wall_time_s = 0;
+  // With tolerances (MODEL.md §9): the corner of the worst verdict and a line saying what governs.
+  std::string governing_corner;
+  std::string governing;
   const VerdictRow* row(const std::string& key) const;
 };
 
 // Returning false cancels.
 using ReviewProgress = std::function<bool(int done, int total)>;
 
-// Assesses s over s.review (validated: throws InvalidInput). A design whose
+// Assesses s over s.review (validated: throws InvalidInput), for s's subject;
+// with tolerances, over every corner of the box (the worst of each number). A design whose
 // solve fails gives a VerdictData with the message and the fail band.
 VerdictData compute_verdict(const DesignState& s, const ReviewProgress& progress = {});
 AssessOptions assessment_options(const DesignState& s);

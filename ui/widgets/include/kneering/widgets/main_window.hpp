@@ -34,6 +34,8 @@ class TimelineBar;
 class ViewArea;
 class RingView;
 class PlotsView;
+class PopulationPanel;
+class SignOffPanel;
 
 struct MainWindowOptions {
   bool use_settings = true;  // restore and save QSettings (window layout, last session, recent files)
@@ -54,6 +56,10 @@ class MainWindow : public QMainWindow {
   VerdictPanel* verdict() const { return verdict_; }
   DesignSpaceView* design_space() const { return space_; }
   void show_design_space();
+  // Sign-off (main_window_sign_off.cpp, MODEL.md §9): the Subject & tolerances
+  // dock and the Population dock.
+  SignOffPanel* sign_off() const { return sign_off_; }
+  PopulationPanel* population() const { return population_; }
 
   const state::DesignState& state() const { return state_; }
   // Shows s in the controls (validated: throws InvalidInput) and solves it.
@@ -111,6 +117,7 @@ class MainWindow : public QMainWindow {
   void build_menus();
   void build_status_bar();
   void build_review_docks();
+  void build_sign_off_docks();
   void build_central();
   void add_motion_actions(QMenu* file);
   void add_export_animation_action(QMenu* file);
@@ -168,6 +175,8 @@ class MainWindow : public QMainWindow {
   QStringList recent_;
   VerdictPanel* verdict_ = nullptr;
   DesignSpaceView* space_ = nullptr;
+  SignOffPanel* sign_off_ = nullptr;
+  PopulationPanel* population_ = nullptr;
   QDockWidget* space_dock_ = nullptr;
   Playback* playback_ = nullptr;
   TimelineBar* timeline_ = nullptr;

@@ -36,6 +36,10 @@ class VerdictPanel : public QWidget {
   QString band_text(const QString& key) const;
   QString tooltip(const QString& key) const;
   QString overall_text() const;
+  // The governing case (MODEL.md §9): the shown subject, the tolerance
+  // corner that governs (from the verdict) and the population's note.
+  void set_population_note(const QString& note);
+  QString governs_text() const;
 
  signals:
   void verdict_shown();
@@ -44,6 +48,7 @@ class VerdictPanel : public QWidget {
   void start();
   void show_verdict(std::shared_ptr<const state::VerdictData> v, const state::DesignState& s);
   void show_error(const QString& message);
+  void show_governs();
   struct Row {
     QLabel *name, *value, *band;
   };
@@ -51,7 +56,8 @@ class VerdictPanel : public QWidget {
 
   ReviewRunner* runner_;
   QTimer* debounce_;
-  QLabel *overall_, *status_, *warnings_;
+  QLabel *overall_, *status_, *warnings_, *governs_;
+  QString population_note_;
   QGridLayout* grid_;
   std::vector<std::pair<QString, Row>> rows_;
   std::optional<state::DesignState> requested_, shown_state_;

@@ -1,0 +1,84 @@
+// Sign-off in the window (QTest under Xvfb): the Subject and tolerances dock
+// edits the state, the Population dock reviews a file off the UI thread and
+// marks the governing subject, a click shows that subject, and the Verdict
+// panel says which subject and corner govern; a bad file is a message.
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QTableWidget>
+#include <filesystem>
+#include <fstream>
+
+#include "kneering/widgets/population_panel.hpp"
+#include "kneering/widgets/sign_off_panel.hpp"
+#include "kneering/widgets/verdict_panel.hpp"
+#include "window_fixture.hpp"
+
+using namespace kneering;
+using kneering::test::kSettleMs;
+using kneering::test::WindowTest;
+
+namespace {
+bool wait_for(const std::function<bool()>& done, int timeout_ms) {
+  QElapsedTimer clock;
+  clock.start();
+  while (!done()) {
+    if (clock.elapsed() > timeout_ms) return false;
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  return true;
+}
+
+std::string population_file(const char* name, const char* text) {
+  const auto p = std::filesystem::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+}  // namespace
+
+TEST_F(WindowTest, SubjectFieldsEditTheStateAndTolerancesNameTheCorner) {
+  widgets::SignOffPanel* panel = window->sign_off();
+  ASSERT_NE(panel, nullptr);
+  panel->field("height")->setValue(1.80);
+  EXPECT_DOUBLE_EQ(window->state().subject.height_m, 1.80);
+  panel->field("tol_h")->setValue(0.02);
+  EXPECT_DOUBLE_EQ(window->state().tolerances.h_mm, 0.02);
+  ASSERT_TRUE(wait_for([&] { return !window->verdict()->busy() && window->verdict()->verdict_state() &&
+                                    window->verdict()->verdict_state()->tolerances.h_mm == 0.02; },
+                       kSettleMs));
+  EXPECT_TRUE(window->verdict()->governs_text().contains("tolerance corners")) << window->verdict()->governs_text().toStdString();
+  EXPECT_TRUE(window->verdict()->governs_text().contains("h +0.02 mm"));
+  // A tolerance larger than h/2 is refused, never solved.
+  panel->field("tol_h")->setValue(1.0);
+  EXPECT_DOUBLE_EQ(window->state().tolerances.h_mm, 0.02);
+  EXPECT_TRUE(window->status_text().contains("Refused")) << window->status_text().toStdString();
+}
+
+TEST_F(WindowTest, PopulationDockMarksTheGoverningSubjectAndShowsAClickedOne) {
+  widgets::PopulationPanel* pop = window->population();
+  ASSERT_NE(pop, nullptr);
+  QString error;
+  EXPECT_FALSE(pop->load(QString::fromStdString(population_file("kneering_bad_pop.csv",
+                                                                "subject,height_m,body_mass_kg\na,1.7,x\n")), &error));
+  EXPECT_TRUE(error.contains("line 2 column 3")) << error.toStdString();
+  ASSERT_TRUE(pop->load(QString::fromStdString(population_file(
+                            "kneering_pop.csv", "subject,height_m,body_mass_kg,knee_scale\nsmall,1.5,48,\n"
+                                                "big,1.9,100,\nknee,1.7,70,1.3\n")),
+                        &error))
+      << error.toStdString();
+  ASSERT_TRUE(wait_for([&] { return pop->data() && !pop->busy(); }, kSettleMs));
+  const state::PopulationData* d = pop->data();
+  ASSERT_TRUE(d->message.empty()) << d->message;
+  ASSERT_EQ(pop->table()->rowCount(), 3);
+  ASSERT_GE(d->governing, 0);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(pop->table()->item(i, 0)->text().startsWith(QStringLiteral("▶")), i == d->governing);
+  EXPECT_TRUE(window->verdict()->governs_text().contains("Population (3 subjects)"));
+  // Clicking a row shows that subject everywhere.
+  const QRect cell = pop->table()->visualItemRect(pop->table()->item(1, 0));
+  QTest::mouseClick(pop->table()->viewport(), Qt::LeftButton, {}, cell.center());
+  EXPECT_EQ(window->state().subject.name, "big");
+  EXPECT_DOUBLE_EQ(window->state().subject.height_m, 1.9);
+  EXPECT_DOUBLE_EQ(window->sign_off()->field("mass")->value(), 100);
+  ASSERT_TRUE(wait_for([&] { return !window->verdict()->busy(); }, kSettleMs));
+  EXPECT_TRUE(window->verdict()->governs_text().contains("Subject: big"));
+}

@@ -1,0 +1,57 @@
+// Main window: the sign-off docks (MODEL.md §9, docs/GUI.md "Sign-off"): the
+// wearer and the tolerances, and the Population dock.
+#include <QDockWidget>
+#include <QScrollArea>
+
+#include "kneering/state/population.hpp"
+#include "kneering/widgets/main_window.hpp"
+#include "kneering/widgets/population_panel.hpp"
+#include "kneering/widgets/sign_off_panel.hpp"
+#include "kneering/widgets/verdict_panel.hpp"
+
+namespace kneering::widgets {
+
+void MainWindow::build_sign_off_docks() {
+  sign_off_ = new SignOffPanel;
+  sign_off_->setObjectName("sign_off_panel");
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(sign_off_);
+  scroll->setWidgetResizable(true);
+  auto* dock = new QDockWidget(tr("Subject and tolerances"), this);
+  dock->setObjectName("dock_sign_off");
+  dock->setWidget(scroll);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                    QDockWidget::DockWidgetClosable);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+  if (QDockWidget* design = findChild<QDockWidget*>("dock_controls")) {
+    tabifyDockWidget(design, dock);
+    design->raise();
+  }
+  connect(sign_off_, &SignOffPanel::changed, this,
+          [this](const state::SubjectSettings& who, const state::ToleranceSettings& tol) {
+            state::DesignState s = state_;
+            s.subject = who;
+            s.tolerances = tol;
+            on_state_changed(s);  // out of range (a tolerance above h/2): refused in the status bar
+          });
+
+  population_ = new PopulationPanel;
+  population_->setObjectName("population_panel");
+  auto* pdock = new QDockWidget(tr("Population"), this);
+  pdock->setObjectName("dock_population");
+  pdock->setWidget(population_);
+  pdock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                     QDockWidget::DockWidgetClosable);
+  addDockWidget(Qt::RightDockWidgetArea, pdock);
+  if (QDockWidget* verdict = findChild<QDockWidget*>("dock_verdict")) {
+    tabifyDockWidget(verdict, pdock);
+    verdict->raise();
+  }
+  connect(population_, &PopulationPanel::subject_chosen, this, [this](const Subject& who) {
+    on_state_changed(state::with_subject(state_, who));
+  });
+  connect(population_, &PopulationPanel::population_shown, this,
+          [this] { verdict_->set_population_note(population_->governing_note()); });
+}
+
+}  // namespace kneering::widgets

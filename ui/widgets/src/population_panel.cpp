@@ -1,0 +1,185 @@
+#include "kneering/widgets/population_panel.hpp"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QColor>
+#include <QFont>
+#include <cmath>
+
+#include "kneering/widgets/review_runner.hpp"
+#include "kneering/widgets/verdict_panel.hpp"  // band_style, band_label
+
+namespace kneering::widgets {
+
+namespace {
+constexpr int kDebounceMs = 300;
+
+struct Reviewed {
+  int generation = 0;
+  state::PopulationData data;
+};
+
+// The population's result depends on everything the verdict does except the subject.
+bool same_population_review(const state::DesignState& a, const state::DesignState& b) {
+  state::DesignState x = a, y = b;
+  x.subject = y.subject = {};
+  return state::same_verdict(x, y);
+}
+
+QString number(double v) { return std::isfinite(v) ? QString::number(v, 'g', 3) : QStringLiteral("inf"); }
+}  // namespace
+
+PopulationPanel::PopulationPanel(QWidget* parent) : QWidget(parent), runner_(new ReviewRunner(this)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(6, 6, 6, 6);
+  open_ = new QPushButton(tr("Load population…"));
+  open_->setObjectName("population_open");
+  open_->setToolTip(tr("A CSV: subject,height_m,body_mass_kg[,knee_scale][,motion][,flexion_sign] (docs/CLI.md)"));
+  layout->addWidget(open_);
+  file_ = new QLabel(tr("No population loaded"));
+  file_->setObjectName("population_file");
+  file_->setWordWrap(true);
+  layout->addWidget(file_);
+  table_ = new QTableWidget(0, 7);
+  table_->setObjectName("population_table");
+  table_->setHorizontalHeaderLabels({tr("Subject"), tr("H (m)"), tr("M (kg)"), tr("k"), tr("Verdict"), tr("n_y"),
+                                     tr("n_f")});
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->verticalHeader()->hide();
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->setToolTip(tr("Click a subject to show it; ▶ marks the subject that governs the population's verdict"));
+  layout->addWidget(table_, 1);
+  status_ = new QLabel;
+  status_->setObjectName("population_status");
+  status_->setWordWrap(true);
+  status_->setStyleSheet(QStringLiteral("color: #666666;"));
+  layout->addWidget(status_);
+
+  debounce_ = new QTimer(this);
+  debounce_->setSingleShot(true);
+  debounce_->setInterval(kDebounceMs);
+  connect(debounce_, &QTimer::timeout, this, &PopulationPanel::start);
+  connect(open_, &QPushButton::clicked, this, &PopulationPanel::open_dialog);
+  connect(runner_, &ReviewRunner::progress, this, [this](int done, int total) {
+    status_->setText(tr("reviewing… %1/%2 cases").arg(done).arg(total));
+  });
+  connect(runner_, &ReviewRunner::finished, this, [this](ReviewResultPtr r, const QString& error) {
+    if (!r) {
+      status_->setText(tr("Not reviewed: %1").arg(error));
+      emit population_shown();
+      return;
+    }
+    const auto p = std::static_pointer_cast<const Reviewed>(r);
+    if (p->generation != generation_) return;
+    show_data(std::shared_ptr<const state::PopulationData>(p, &p->data));
+  });
+  connect(table_, &QTableWidget::cellClicked, this, [this](int row, int) {
+    if (row >= 0 && row < static_cast<int>(subjects_.size())) emit subject_chosen(subjects_[row].subject);
+  });
+}
+
+PopulationPanel::~PopulationPanel() = default;
+
+bool PopulationPanel::load(const QString& path, QString* error) {
+  try {
+    subjects_ = state::load_population(path.toStdString());
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+  ++generation_;
+  shown_.reset();
+  file_->setText(tr("%1: %2 subjects").arg(QFileInfo(path).fileName()).arg(subjects_.size()));
+  table_->setRowCount(static_cast<int>(subjects_.size()));
+  for (int i = 0; i < table_->rowCount(); ++i) {
+    const Subject& s = subjects_[i].subject;
+    const QStringList cells{QString::fromStdString(s.name), number(s.height), number(s.body_mass), number(s.k()),
+                            QStringLiteral("…"), QString(), QString()};
+    for (int c = 0; c < cells.size(); ++c) table_->setItem(i, c, new QTableWidgetItem(cells[c]));
+  }
+  if (requested_) {
+    const state::DesignState s = *requested_;
+    requested_.reset();
+    set_state(s);
+  }
+  return true;
+}
+
+void PopulationPanel::open_dialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Load population"), QString(), tr("CSV (*.csv);;All files (*)"));
+  QString error;
+  if (!path.isEmpty() && !load(path, &error)) status_->setText(tr("Not loaded: %1").arg(error));
+}
+
+void PopulationPanel::set_state(const state::DesignState& s) {
+  if (requested_ && same_population_review(*requested_, s)) return;
+  requested_ = s;
+  if (subjects_.empty()) return;
+  status_->setText(tr("reviewing…"));
+  debounce_->start();
+}
+
+bool PopulationPanel::busy() const { return debounce_->isActive() || runner_->running(); }
+
+void PopulationPanel::start() {
+  if (!requested_ || subjects_.empty()) return;
+  const state::DesignState s = *requested_;
+  const std::vector<SignOffSubject> subjects = subjects_;
+  const int generation = generation_;
+  runner_->start([s, subjects, generation](const state::ReviewProgress& progress) -> ReviewResultPtr {
+    auto r = std::make_shared<Reviewed>();
+    r->generation = generation;
+    r->data = state::compute_population(s, subjects, progress);
+    return r;
+  });
+}
+
+void PopulationPanel::show_data(std::shared_ptr<const state::PopulationData> d) {
+  shown_ = d;
+  if (!d->message.empty()) status_->setText(tr("Not reviewed: %1").arg(QString::fromStdString(d->message)));
+  for (int i = 0; i < static_cast<int>(d->rows.size()) && i < table_->rowCount(); ++i) {
+    const state::PopulationRow& r = d->rows[i];
+    const bool governs = i == d->governing;
+    table_->item(i, 0)->setText((governs ? QStringLiteral("▶ ") : QString()) + QString::fromStdString(r.subject));
+    auto* verdict = table_->item(i, 4);
+    verdict->setText(band_label(r.band) + (r.over_motion ? tr(" (motion)") : QString()));
+    verdict->setToolTip(tr("worst corner: %1").arg(QString::fromStdString(r.worst_corner)));
+    const QString style = band_style(r.band);  // "background: #...; color: #...;"
+    const QString bg = style.section("background: ", 1).section(';', 0, 0), fg = style.section("color: ", 1).section(';', 0, 0);
+    verdict->setBackground(QColor(bg));
+    verdict->setForeground(QColor(fg));
+    table_->item(i, 5)->setText(number(r.yield_safety_factor));
+    table_->item(i, 6)->setText(number(r.fatigue_safety_factor));
+    for (int c = 0; c < table_->columnCount(); ++c) {
+      QFont f = table_->item(i, c)->font();
+      f.setBold(governs);
+      table_->item(i, c)->setFont(f);
+    }
+  }
+  if (d->message.empty())
+    status_->setText(tr("Population: %1; governed by %2 (%3 ms)")
+                         .arg(band_label(d->overall).toUpper())
+                         .arg(d->governing >= 0 ? QString::fromStdString(d->rows[d->governing].subject) : QString("–"))
+                         .arg(qRound(d->wall_time_s * 1e3)));
+  emit population_shown();
+}
+
+QString PopulationPanel::governing_note() const {
+  if (!shown_ || shown_->governing < 0) return {};
+  const state::PopulationRow& g = shown_->rows[shown_->governing];
+  return tr("Population (%1 subjects): %2, governed by %3; n_y lowest for %4")
+      .arg(shown_->rows.size())
+      .arg(band_label(shown_->overall).toUpper())
+      .arg(QString::fromStdString(g.subject))
+      .arg(QString::fromStdString(shown_->yield_subject));
+}
+
+}  // namespace kneering::widgets
