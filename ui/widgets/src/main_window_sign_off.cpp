@@ -22,11 +22,9 @@ void MainWindow::build_sign_off_docks() {
   dock->setWidget(scroll);
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
                     QDockWidget::DockWidgetClosable);
-  addDockWidget(Qt::LeftDockWidgetArea, dock);
-  if (QDockWidget* design = findChild<QDockWidget*>("dock_controls")) {
-    tabifyDockWidget(design, dock);
-    design->raise();
-  }
+  // Tabs beside the plots and the design space: the side docks and the view keep their sizes.
+  addDockWidget(Qt::BottomDockWidgetArea, dock);
+  if (QDockWidget* plots = findChild<QDockWidget*>("dock_plots")) tabifyDockWidget(plots, dock);
   connect(sign_off_, &SignOffPanel::changed, this,
           [this](const state::SubjectSettings& who, const state::ToleranceSettings& tol) {
             state::DesignState s = state_;
@@ -42,11 +40,8 @@ void MainWindow::build_sign_off_docks() {
   pdock->setWidget(population_);
   pdock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
                      QDockWidget::DockWidgetClosable);
-  addDockWidget(Qt::RightDockWidgetArea, pdock);
-  if (QDockWidget* verdict = findChild<QDockWidget*>("dock_verdict")) {
-    tabifyDockWidget(verdict, pdock);
-    verdict->raise();
-  }
+  addDockWidget(Qt::BottomDockWidgetArea, pdock);
+  if (QDockWidget* plots = findChild<QDockWidget*>("dock_plots")) tabifyDockWidget(plots, pdock);
   connect(population_, &PopulationPanel::subject_chosen, this, [this](const Subject& who) {
     on_state_changed(state::with_subject(state_, who));
   });
