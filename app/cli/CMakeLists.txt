@@ -25,6 +25,7 @@ set(CLI_LIGHT_SOURCES
   explore_shard.cpp
   explore_merge.cpp
   explore_slurm.cpp
+  sign_off_table.cpp
   cmd_assess.cpp
   cli_run.cpp
   cmd_fea.cpp

@@ -20,8 +20,10 @@
 #include "explore_table.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
+#include "kneering/design/design_space_population.hpp"
 #include "output_files.hpp"
 #include "output_directory.hpp"
+#include "sign_off_table.hpp"
 #if KNEERING_CLI_DRAW
 #include "headless_render.hpp"
 #endif
@@ -48,7 +50,9 @@ struct ExploreArgs {
   std::optional<int> slurm;          // tasks of the job array
   bool wait = false;
   std::string slurm_args;
-  const CLI::App* app = nullptr;     // for the grid's fingerprint
+  SubjectCliOptions subject;
+  std::optional<std::string> population;  // MODEL.md §9: each design's worst subject
+  const CLI::App* app = nullptr;     // for the grid's fingerprint and the given subject options
 };
 
 // The options that set the grid and its designs, as CLI11 writes them
@@ -159,14 +163,44 @@ std::pair<DesignGrid, ExploreOptions> explore_inputs(const ExploreArgs& a) {
   return {grid, o};
 }
 
+// The population's subjects (--population), or the one subject of the subject
+// options applied to o (MODEL.md §9).
+std::vector<Subject> explore_subjects(const ExploreArgs& a, ExploreOptions& o) {
+  std::vector<Subject> subjects;
+  if (!a.population) {
+    const Subject who = subject(a.subject);
+    o.base.knee_geometry = subject_knee(o.base.knee_geometry, who);
+    o.assess.body = subject_body(o.assess.body, who);
+    return subjects;
+  }
+  if (a.shard || a.slurm) throw InvalidInput("--population cannot be sharded yet (--shard, --slurm): run it on one machine");
+  for (const CLI::Option* opt : a.app->get_options())
+    if (opt->get_group().rfind("Subject", 0) == 0 && opt->count() > 0)
+      throw InvalidInput(opt->get_name() + " describes one wearer; with --population give the subjects in the file");
+  for (const SignOffSubject& s : read_population(*a.population)) {
+    if (s.motion)
+      std::cerr << "kneering-cli: warning: explore: subject '" << s.subject.name
+                << "': its motion is not used (explore reviews the flexion cycle)\n";
+    subjects.push_back(s.subject);
+  }
+  return subjects;
+}
+
+// The design space: each design's worst subject with a population (governing
+// names it per design), else explore_design_space.
+struct ExploreRun {
+  ExploreResult result;
+  std::vector<std::string> governing;
+};
+
 // explore_design_space with a progress line on stderr (after 1 s) and Ctrl-C.
-ExploreResult solve_with_progress(const DesignGrid& grid, const ExploreOptions& o) {
+ExploreRun solve_with_progress(const DesignGrid& grid, const ExploreOptions& o, const std::vector<Subject>& subjects) {
   g_interrupted = false;
   auto* previous = std::signal(SIGINT, on_sigint);
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
   bool printed = false;
-  ExploreResult r = explore_design_space(grid, o, [&](int done, int total) {
+  const auto on_progress = [&](int done, int total) {
     if (g_interrupted || interrupt_requested()) return false;
     const auto now = std::chrono::steady_clock::now();
     const double elapsed = std::chrono::duration<double>(now - t0).count();
@@ -178,11 +212,31 @@ ExploreResult solve_with_progress(const DesignGrid& grid, const ExploreOptions& 
       printed = true;
     }
     return true;
-  });
+  };
+  ExploreRun run;
+  if (!subjects.empty()) {
+    PopulationExploreResult p = explore_population(grid, o, subjects, [&](int k, int done, int total) {
+      return on_progress(k * total + done, static_cast<int>(subjects.size()) * total);
+    });
+    run.result = std::move(p.worst);
+    run.governing = std::move(p.governing);
+  } else {
+    run.result = explore_design_space(grid, o, on_progress);
+  }
   std::signal(SIGINT, previous);
   if (printed) std::cerr << "\n";
-  if (g_interrupted || interrupt_requested()) r.cancelled = true;
-  return r;
+  if (g_interrupted || interrupt_requested()) run.result.cancelled = true;
+  return run;
+}
+
+// designs.csv of a population run: the subject that governs each design.
+std::string population_csv(const ExploreRun& run) {
+  Table t = designs_table(run.result);
+  t.columns.push_back("governing_subject");
+  for (size_t i = 0; i < t.rows.size(); ++i) t.rows[i].push_back(run.governing[i]);
+  std::ostringstream csv;
+  write_table(t, Format::Csv, csv);
+  return csv.str();
 }
 
 std::optional<CurrentDesign> current_design(const ExploreArgs& a) {
@@ -195,7 +249,8 @@ using OutputFiles = std::vector<std::pair<std::string, std::vector<unsigned char
 std::vector<unsigned char> bytes(const std::string& text) { return {text.begin(), text.end()}; }
 
 // designs.csv, and the maps unless --no-maps (or a slice: merge draws them).
-OutputFiles explore_files(const ExploreArgs& a, const ExploreResult& r, const ExploreOptions& o) {
+OutputFiles explore_files(const ExploreArgs& a, const ExploreRun& run, const ExploreOptions& o) {
+  const ExploreResult& r = run.result;
   namespace fs = std::filesystem;
   const std::string csv_path = (fs::path(a.out) / "designs.csv").string();
   if (a.shard) {
@@ -203,7 +258,7 @@ OutputFiles explore_files(const ExploreArgs& a, const ExploreResult& r, const Ex
                         current_design(a)};
     return {{csv_path, bytes(slice_csv(r, h))}};
   }
-  OutputFiles files{{csv_path, bytes(designs_csv(r))}};
+  OutputFiles files{{csv_path, bytes(a.population ? population_csv(run) : designs_csv(r))}};
 #if KNEERING_CLI_DRAW
   if (!a.no_maps)
     for (const auto& [name, fig] : explore_figures(r, o.assess.safety_target, current_design(a)))
@@ -223,14 +278,16 @@ int run_explore(const ExploreArgs& a) {
 #endif
   check_output_directory(a.out, "--out");
   if (a.jobs) require_in_range("--jobs", *a.jobs, 1, 256);
-  const auto [grid, o] = explore_inputs(a);
+  auto [grid, o] = explore_inputs(a);
+  const std::vector<Subject> subjects = explore_subjects(a, o);
   const auto t0 = std::chrono::steady_clock::now();
-  const ExploreResult r = solve_with_progress(grid, o);
+  const ExploreRun run = solve_with_progress(grid, o, subjects);
+  const ExploreResult& r = run.result;
   if (r.cancelled) {
     std::cerr << "kneering-cli: explore interrupted; nothing written\n";
     return kExitInterrupted;
   }
-  const OutputFiles files = explore_files(a, r, o);
+  const OutputFiles files = explore_files(a, run, o);
   make_output_directory(a.out, "--out");
   for (const auto& [path, content] : files) write_file_atomically(path, content, "--out");
   int ok = 0, pass = 0, front = 0;
@@ -274,6 +331,11 @@ Command register_explore(CLI::App& app) {
   sub->add_flag("--wait", args->wait, "--slurm: wait for the merge job and return its exit status")->group(c);
   sub->add_option("--slurm-args", args->slurm_args, "--slurm: extra sbatch options, e.g. \"--partition=short --time=1:00:00\"")
       ->group(c);
+  add_subject_options(sub, args->subject);
+  sub->add_option_function<std::string>("--population", [args](const std::string& v) { args->population = v; },
+                                        "CSV of subjects (as assess): each design's worst subject over the flexion "
+                                        "cycle; designs.csv gains governing_subject")
+      ->group("Population (MODEL.md §9)");
   args->app = sub;
   sub->add_option_function<double>("--current-aspect", [args](double v) { args->current_aspect = v; },
                                    "b/h of the design to mark on the maps")->group(g);

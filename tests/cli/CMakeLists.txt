@@ -26,3 +26,5 @@ kneering_add_gtest(test_cli_slurm SOURCES test_cli_slurm.cpp LIBS kneering_test_
 add_dependencies(test_cli_slurm kneering-cli kneering-cli-draw)
 kneering_add_gtest(test_cli_fea SOURCES test_cli_fea.cpp LIBS kneering_test_support nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(test_cli_fea kneering-cli)
+kneering_add_gtest(test_cli_sign_off SOURCES test_cli_sign_off.cpp LIBS kneering_test_support nlohmann_json::nlohmann_json LABELS cli)
+add_dependencies(test_cli_sign_off kneering-cli)

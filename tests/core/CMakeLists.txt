@@ -28,3 +28,6 @@ kneering_add_gtest(test_input_parsers SOURCES test_input_parsers.cpp LIBS kneeri
 kneering_add_gtest(test_fea_closed_form SOURCES test_fea_closed_form.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_fea_mesh SOURCES test_fea_mesh.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_fea_results SOURCES test_fea_results.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_subject SOURCES test_subject.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_population_csv SOURCES test_population_csv.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_sign_off SOURCES test_sign_off.cpp LIBS kneering::core LABELS core)

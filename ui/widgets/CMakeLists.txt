@@ -22,6 +22,8 @@ set(KNEERING_WIDGETS_HEADERS
   include/kneering/widgets/animation_export.hpp
   include/kneering/widgets/document_export.hpp
   include/kneering/widgets/field_editors.hpp
+  include/kneering/widgets/sign_off_panel.hpp
+  include/kneering/widgets/population_panel.hpp
 )
 add_library(kneering_widgets STATIC
   ${KNEERING_WIDGETS_HEADERS}
@@ -50,6 +52,9 @@ add_library(kneering_widgets STATIC
   src/animation_export.cpp
   src/field_editors.cpp
   src/main_window_edit.cpp
+  src/sign_off_panel.cpp
+  src/population_panel.cpp
+  src/main_window_sign_off.cpp
 )
 add_library(kneering::widgets ALIAS kneering_widgets)
 target_include_directories(kneering_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

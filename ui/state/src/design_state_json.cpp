@@ -100,6 +100,14 @@ void write_design(const DesignState& s, ordered_json& j) {
   if (s.strength.ultimate_mpa) strength["ultimate_mpa"] = *s.strength.ultimate_mpa;
   if (s.strength.endurance_mpa) strength["endurance_mpa"] = *s.strength.endurance_mpa;
   j["strength_override"] = strength;
+  // The wearer and the tolerances (MODEL.md §9); optional on reading (older sessions).
+  ordered_json subject = {{"height_m", s.subject.height_m}, {"body_mass_kg", s.subject.body_mass_kg}};
+  if (s.subject.knee_scale) subject["knee_scale"] = *s.subject.knee_scale;
+  if (!s.subject.name.empty()) subject["name"] = s.subject.name;
+  j["subject"] = subject;
+  j["tolerances"] = {{"h_mm", s.tolerances.h_mm},     {"b_mm", s.tolerances.b_mm},
+                     {"R_mm", s.tolerances.R_mm},     {"E_pct", s.tolerances.E_pct},
+                     {"yield_pct", s.tolerances.yield_pct}};
 }
 
 void read_field(const FieldSpec& f, Reader& r, const char* key, DesignState& s) {
@@ -146,6 +154,24 @@ void read_material(Reader& top, DesignState& s) {
   strength.finish();
 }
 
+// The wearer and the tolerances (optional: older sessions have neither).
+void read_subject(Reader& top, DesignState& s) {
+  Reader subject = top.child("subject");
+  subject.get("name", s.subject.name);
+  subject.get("height_m", s.subject.height_m);
+  subject.get("body_mass_kg", s.subject.body_mass_kg);
+  double k = 0;
+  if (subject.get("knee_scale", k)) s.subject.knee_scale = k;
+  subject.finish();
+  Reader tol = top.child("tolerances");
+  tol.get("h_mm", s.tolerances.h_mm);
+  tol.get("b_mm", s.tolerances.b_mm);
+  tol.get("R_mm", s.tolerances.R_mm);
+  tol.get("E_pct", s.tolerances.E_pct);
+  tol.get("yield_pct", s.tolerances.yield_pct);
+  tol.finish();
+}
+
 // Reads the design's keys of `top` (missing keys keep defaults); the caller finishes top.
 DesignState read_design(Reader& top) {
   DesignState s;
@@ -163,6 +189,7 @@ DesignState read_design(Reader& top) {
   }
   reader("view").get("presentation", s.view.presentation);
   read_material(top, s);
+  read_subject(top, s);
   for (const auto& [group, r] : children) r.finish();
   return s;
 }
