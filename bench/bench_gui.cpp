@@ -1,13 +1,18 @@
 // GUI frame rate and start-up (docs/GUI.md §Performance). Needs an X server:
 //   xvfb-run -a -s "-screen 0 1280x1024x24" build/release/bench/bench_gui
 // Targets: >= 30 updated frames/s while theta is dragged at 1280x800 (solve +
-// render), start-up to first frame <= 2 s.
+// render), start-up to first frame <= 2 s, event-loop gap under random
+// actions <= 250 ms (the former timed assertion of the robustness test).
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QTimer>
+#include <algorithm>
 #include <cstdio>
+#include <random>
+#include <vector>
 #include <memory>
 #include <string>
 
@@ -114,6 +119,71 @@ void BM_StartupToFirstFrame(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_StartupToFirstFrame)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(5);
+
+// The longest gap between two ticks of a 10 ms QTimer on the GUI thread while
+// a seeded random sequence of user actions runs for 5 s (theta drags, section
+// and material edits, knee model switches, camera presets), as the GUI
+// robustness test does; reported as max_gap_ms and p99_gap_ms.
+void BM_EventLoopGap(benchmark::State& st) {
+  using kneering::state::DesignState;
+  const std::vector<std::string> materials = {"steel", "titanium", "aluminum", "delrin"};
+  const std::vector<kneering::KneeModel> models = {kneering::KneeModel::Pin, kneering::KneeModel::TwoCircles,
+                                                   kneering::KneeModel::Rolling, kneering::KneeModel::RollingSliding};
+  const std::vector<std::string> cameras = {"iso", "front", "side", "top"};
+  for (auto _ : st) {
+    std::mt19937 rng(20261218);
+    std::vector<qint64> gaps;
+    QElapsedTimer beat_clock, run;
+    QTimer beat;
+    beat.setInterval(10);
+    QObject::connect(&beat, &QTimer::timeout, [&] {
+      if (beat_clock.isValid()) gaps.push_back(beat_clock.restart());
+      else beat_clock.start();
+    });
+    beat.start();
+    run.start();
+    auto wait = [](int ms) {
+      QElapsedTimer c;
+      c.start();
+      while (c.elapsed() < ms) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+    };
+    while (run.elapsed() < 5000) {
+      DesignState s = g_window->state();
+      switch (rng() % 5) {
+        case 0:
+          for (int k = 0; k < 5; ++k) {
+            s.theta_deg = std::clamp(s.theta_deg + 0.5 * static_cast<int>(rng() % 9) - 2.0, 0.0, 120.0);
+            g_window->controls()->set_theta_deg(s.theta_deg);
+            wait(static_cast<int>(rng() % 20));
+          }
+          break;
+        case 1:
+          s.material = materials[rng() % materials.size()];
+          s.aspect = 1 + std::round(static_cast<double>(rng() % 1900)) / 100;
+          g_window->set_state(s);
+          break;
+        case 2:
+          s.knee_model = models[rng() % models.size()];
+          g_window->set_state(s);
+          break;
+        case 3:
+          s.view.camera = cameras[rng() % cameras.size()];
+          g_window->set_state(s);
+          break;
+        default: wait(static_cast<int>(rng() % 150));
+      }
+      wait(static_cast<int>(rng() % 40));
+    }
+    beat.stop();
+    if (!g_window->wait_until_idle(120000)) return st.SkipWithError("the window did not settle");
+    std::sort(gaps.begin(), gaps.end());
+    if (gaps.empty()) return st.SkipWithError("no heartbeat");
+    st.counters["max_gap_ms"] = static_cast<double>(gaps.back());
+    st.counters["p99_gap_ms"] = static_cast<double>(gaps[gaps.size() * 99 / 100]);
+    st.counters["ticks"] = static_cast<double>(gaps.size());
+  }
+}
+BENCHMARK(BM_EventLoopGap)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 

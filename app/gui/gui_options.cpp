@@ -24,17 +24,11 @@ QSize parse_size(const QString& text) {
   require_in_range("--size height", h, 480, 4320, "px");
   return {w, h};
 }
-}  // namespace
 
-GuiOptions parse_gui_options(const QStringList& arguments) {
-  QCommandLineParser p;
-  p.setApplicationDescription(
-      "kneering: drag the flexion angle and see the ring sensor twist and the knee roll and slide.\n"
-      "--headless [kneering-cli render options] hands the work to kneering-cli render (no display needed).");
-  p.addHelpOption();
-  p.addVersionOption();
-  const QList<QCommandLineOption> opts = {
+QList<QCommandLineOption> option_list() {
+  return {
       {"screenshot", "Render, save the whole window to FILE (PNG) and exit.", "FILE"},
+      {"label-boxes", "With --screenshot: write every text drawn, its box and whether it is clipped (JSON).", "FILE"},
       {"size", "Window size WxH in pixels (default 1280x800).", "WxH"},
       {"session", "Start from a session file (JSON).", "FILE"},
       {"theta-deg", "Flexion angle, deg [0, 120].", "DEG"},
@@ -64,14 +58,10 @@ GuiOptions parse_gui_options(const QStringList& arguments) {
       {"motion", "Open a motion file (.mot, .sto, .csv) at start.", "FILE"},
       {"time-s", "Show the motion (or the flexion cycle) at time T, s.", "T"},
   };
-  p.addOptions(opts);
-  if (!p.parse(arguments)) throw InvalidInput(p.errorText().toStdString());
-  if (p.isSet("help")) p.showHelp(0);
-  if (p.isSet("version")) p.showVersion();
-  if (!p.positionalArguments().isEmpty())
-    throw InvalidInput("unexpected argument '" + p.positionalArguments().first().toStdString() + "'");
+}
 
-  GuiOptions o;
+// The design: --session, then the design options over it.
+void read_design(const QCommandLineParser& p, GuiOptions& o) {
   state::DesignState& s = o.state;
   if (p.isSet("session")) {
     QString error;
@@ -97,7 +87,6 @@ GuiOptions parse_gui_options(const QStringList& arguments) {
   if (given("endurance-mpa"))
     (custom ? s.custom.endurance_mpa : s.strength.endurance_mpa.emplace()) = number(p, "endurance-mpa");
   if (given("safety-target")) s.review.safety_target = number(p, "safety-target");
-  o.design_space = p.isSet("design-space");
   if (given("aspect")) s.aspect = number(p, "aspect");
   if (given("h-mm")) s.h_mm = number(p, "h-mm");
   if (given("radius-mm")) s.R_mm = number(p, "radius-mm");
@@ -107,7 +96,11 @@ GuiOptions parse_gui_options(const QStringList& arguments) {
   if (given("camera")) s.view.camera = p.value("camera").toStdString();
   if (given("thickness-scale")) s.view.thickness_scale = number(p, "thickness-scale");
   s.validate();
+}
 
+// What the window shows at start: the centre, presentation, a motion, a time.
+void read_view(const QCommandLineParser& p, GuiOptions& o) {
+  o.design_space = p.isSet("design-space");
   o.view = p.value("view");
   if (!o.view.isEmpty() && o.view != "ring" && o.view != "knee" && o.view != "both")
     throw InvalidInput("--view = '" + o.view.toStdString() + "' is unknown (allowed: ring, knee, both)");
@@ -117,8 +110,15 @@ GuiOptions parse_gui_options(const QStringList& arguments) {
     o.time_s = number(p, "time-s");
     require_in_range("--time-s", *o.time_s, 0, 1e6, "s");
   }
-  o.screenshot = p.value("screenshot");
   if (p.isSet("size")) o.size = parse_size(p.value("size"));
+}
+
+// Scripted runs: --screenshot (with --label-boxes), --benchmark-drag, --timeout-s.
+void read_scripted(const QCommandLineParser& p, GuiOptions& o) {
+  o.screenshot = p.value("screenshot");
+  o.label_boxes = p.value("label-boxes");
+  if (!o.label_boxes.isEmpty() && o.screenshot.isEmpty())
+    throw InvalidInput("--label-boxes needs --screenshot (the boxes are of the written image)");
   if (p.isSet("benchmark-drag")) {
     const double n = number(p, "benchmark-drag");
     require_in_range("--benchmark-drag", n, 1, 100000, "frames");
@@ -134,6 +134,51 @@ GuiOptions parse_gui_options(const QStringList& arguments) {
     throw InvalidInput(o.session_error.toStdString());
   // Scripted runs are reproducible: they never touch the user's settings.
   o.use_settings = !p.isSet("no-settings") && o.screenshot.isEmpty() && o.benchmark_drag == 0;
+}
+}  // namespace
+
+QStringList without_qt_options(const QStringList& arguments) {
+  static const QStringList with_value{"platform",     "platformpluginpath", "platformtheme", "plugin",
+                                      "qwindowgeometry", "qwindowicon",     "qwindowtitle",  "style",
+                                      "stylesheet",   "display",            "geometry",      "name",
+                                      "title",        "visual",             "qmljsdebugger"};
+  static const QStringList flags{"reverse", "widgetcount", "nograb", "dograb", "sync", "testability"};
+  QStringList out;
+  for (qsizetype i = 0; i < arguments.size(); ++i) {
+    const QString& a = arguments[i];
+    if (i > 0 && a.startsWith('-')) {
+      QString name = a.mid(a.startsWith("--") ? 2 : 1);
+      const bool inline_value = name.contains('=');
+      name = name.section('=', 0, 0);
+      if (flags.contains(name)) continue;
+      if (with_value.contains(name)) {
+        if (!inline_value) ++i;  // and its value
+        continue;
+      }
+    }
+    out << a;
+  }
+  return out;
+}
+
+GuiOptions parse_gui_options(const QStringList& arguments) {
+  QCommandLineParser p;
+  p.setApplicationDescription(
+      "kneering: drag the flexion angle and see the ring sensor twist and the knee roll and slide.\n"
+      "--headless [kneering-cli render options] hands the work to kneering-cli render (no display needed).\n"
+      "Qt's own options pass through: -style Fusion, -platformtheme NAME, -stylesheet FILE, -reverse, ...");
+  p.addHelpOption();
+  p.addVersionOption();
+  p.addOptions(option_list());
+  if (!p.parse(without_qt_options(arguments))) throw InvalidInput(p.errorText().toStdString());
+  if (p.isSet("help")) p.showHelp(0);
+  if (p.isSet("version")) p.showVersion();
+  if (!p.positionalArguments().isEmpty())
+    throw InvalidInput("unexpected argument '" + p.positionalArguments().first().toStdString() + "'");
+  GuiOptions o;
+  read_design(p, o);
+  read_view(p, o);
+  read_scripted(p, o);
   return o;
 }
 

@@ -14,6 +14,7 @@ struct GuiOptions {
   bool state_given = false;   // a design option or --session was given: do not restore the last session
   QString session_error;      // --session could not be read (interactive runs only; state keeps the defaults)
   QString screenshot;         // --screenshot FILE.png: render, save the whole window, exit
+  QString label_boxes;        // --label-boxes FILE.json (with --screenshot): every text drawn
   QSize size{1280, 800};      // --size WxH window size
   int benchmark_drag = 0;     // --benchmark-drag N: N drag frames, print frames/s
   bool use_settings = true;   // --no-settings
@@ -24,6 +25,11 @@ struct GuiOptions {
   std::optional<double> time_s;  // --time-s T: the motion (or cycle) at t = T
   int timeout_ms = 60000;     // --timeout-s for --screenshot / --benchmark-drag
 };
+
+// Qt's own options (-style Fusion, -platformtheme NAME, -stylesheet FILE,
+// -reverse, ...; one or two dashes, "-style=Fusion") removed from arguments:
+// QApplication has read them. Ours, such as --session FILE, stay.
+QStringList without_qt_options(const QStringList& arguments);
 
 // Parses argv (without --headless handling). Throws InvalidInput naming the
 // option and the allowed values; prints --help / --version and exits itself.

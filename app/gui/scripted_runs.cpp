@@ -11,8 +11,10 @@
 #include <sstream>
 #include <vector>
 
+#include "kneering/state/label_boxes.hpp"
 #include "kneering/widgets/controls_panel.hpp"
 #include "kneering/widgets/ring_view.hpp"
+#include "kneering/widgets/widget_label_boxes.hpp"
 
 namespace kneering::gui {
 
@@ -40,6 +42,14 @@ int take_screenshot(widgets::MainWindow& w, const GuiOptions& o) {
   if (!w.save_image(w.grab_window(), o.screenshot, &error)) {
     std::fprintf(stderr, "kneering: %s\n", qPrintable(error));
     return 1;
+  }
+  if (!o.label_boxes.isEmpty()) {
+    try {
+      state::write_label_boxes(widgets::window_label_boxes(w), o.label_boxes.toStdString());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "kneering: %s\n", e.what());
+      return 1;
+    }
   }
   const auto r = w.last_result();
   if (!r || !r->usable) {

@@ -1,6 +1,6 @@
 # tests/gui (label "gui"): the Qt-free design state and sweep, and the window
 # driven by QTest under Xvfb (PLATFORM.md: the offscreen platform has no OpenGL here).
-kneering_add_gtest(test_design_state SOURCES test_design_state.cpp test_sweep_data.cpp test_review.cpp
+kneering_add_gtest(test_design_state SOURCES test_design_state.cpp test_sweep_data.cpp test_review.cpp test_number_format.cpp
                    LIBS kneering::state LABELS gui)
 kneering_add_gtest(test_gui_window
   SOURCES gui_test_main.cpp test_main_window.cpp test_session.cpp test_screenshot.cpp test_gl_host.cpp test_review_window.cpp test_startup_session.cpp test_gui_robustness.cpp
@@ -26,3 +26,14 @@ kneering_add_gtest(test_gui_playback
   XVFB)
 target_compile_definitions(test_gui_playback PRIVATE KNEERING_CLI_EXE="$<TARGET_FILE:kneering-cli>")
 add_dependencies(test_gui_playback kneering-cli)
+
+# What a person sees (issue 16): presentation and motion layout at 1280x800 and
+# 1920x1080 (a screen that holds both), theme, menus, tooltips, Qt options.
+kneering_add_gtest(test_gui_layout
+  SOURCES gui_test_main.cpp test_window_layout.cpp
+  LIBS kneering::widgets kneering_test_support Qt6::Test
+  LABELS gui
+  XVFB)
+set_target_properties(test_gui_layout PROPERTIES CROSSCOMPILING_EMULATOR "xvfb-run;-a;-s;-screen 0 1920x1200x24")
+target_compile_definitions(test_gui_layout PRIVATE KNEERING_GUI_EXE="$<TARGET_FILE:kneering>")
+add_dependencies(test_gui_layout kneering)

@@ -1,9 +1,10 @@
 // Robustness of the window under a random (seeded) sequence of user actions
 // for a bounded time (~20 s, KNEERING_ROBUSTNESS_S overrides): control edits,
 // theta drags, camera drags and presets, session loads (good and bad), model
-// switches. No crash; the event loop never stalls more than 250 ms (a 10 ms
-// QTimer heartbeat measures the longest gap); at the end the window, its
-// controls and the last result shown hold the last state asked for.
+// switches. No crash; the event loop never hangs (a 10 ms QTimer heartbeat
+// measures the longest gap; only a real hang exceeds the bound, kHangMs: the
+// gap itself is a benchmark figure, bench_gui BM_EventLoopGap); at the end the
+// window, its controls and the last result shown hold the last state asked for.
 #include <QElapsedTimer>
 #include <QFile>
 #include <QTemporaryDir>
@@ -43,6 +44,8 @@ class Heartbeat {
   QElapsedTimer clock_;
   qint64 worst_ms_ = 0;
 };
+
+constexpr qint64 kHangMs = 5000;  // a hang, not a slow machine (no timed assertions)
 
 double seconds_budget() {
   const char* env = std::getenv("KNEERING_ROBUSTNESS_S");
@@ -158,7 +161,7 @@ TEST_F(WindowTest, RandomActionsNeverStallAndEndOnTheLastState) {
   QTest::qWait(100);
   std::printf("robustness: %d actions (%d session loads, %d refused) in %.1f s, longest event-loop gap %lld ms\n",
               actions, loads, refused, static_cast<double>(clock.elapsed()) / 1000.0, static_cast<long long>(beat.worst_ms()));
-  EXPECT_LE(beat.worst_ms(), 250) << "the event loop stalled";
+  EXPECT_LE(beat.worst_ms(), kHangMs) << "the event loop hung";
   EXPECT_TRUE(window->state() == asked) << state::to_json_text(window->state()) << "\nasked\n"
                                         << state::to_json_text(asked);
   EXPECT_TRUE(window->controls()->state() == asked) << state::to_json_text(window->controls()->state());

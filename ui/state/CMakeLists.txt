@@ -6,6 +6,7 @@ add_library(kneering_state STATIC
   src/sweep_data.cpp
   src/review.cpp
   src/label_boxes.cpp
+  src/number_format.cpp
 )
 add_library(kneering::state ALIAS kneering_state)
 target_include_directories(kneering_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -20,6 +20,9 @@ set(KNEERING_WIDGETS_HEADERS
   include/kneering/widgets/view_area.hpp
   include/kneering/widgets/knee_view_widget.hpp
   include/kneering/widgets/animation_export.hpp
+  include/kneering/widgets/widget_label_boxes.hpp
+  include/kneering/widgets/theme.hpp
+  include/kneering/widgets/glossary.hpp
 )
 add_library(kneering_widgets STATIC
   ${KNEERING_WIDGETS_HEADERS}
@@ -45,6 +48,10 @@ add_library(kneering_widgets STATIC
   src/view_area.cpp
   src/knee_view_widget.cpp
   src/animation_export.cpp
+  src/widget_label_boxes.cpp
+  src/theme.cpp
+  src/glossary.cpp
+  src/main_window_look.cpp
 )
 add_library(kneering::widgets ALIAS kneering_widgets)
 target_include_directories(kneering_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

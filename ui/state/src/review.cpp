@@ -11,6 +11,7 @@
 
 #include "kneering/common/errors.hpp"
 #include "kneering/design/design_space.hpp"
+#include "kneering/state/number_format.hpp"
 
 namespace kneering::state {
 
@@ -20,8 +21,10 @@ std::string fmt(const char* format, double v) {
   std::snprintf(buf, sizeof buf, format, v);
   return buf;
 }
-// A safety factor: 3 significant digits, "inf" for a stress-free range.
-std::string factor(double n) { return std::isfinite(n) ? fmt("%.3g", n) : std::string("∞"); }
+// Significant digits for people (number_format.hpp): 7.44e-5 beside 3.78e-4, not beside 0.000378.
+std::string sig(int digits, double v) { return format_sig(v, digits); }
+// A safety factor: 3 significant digits, "∞" for a stress-free range.
+std::string factor(double n) { return std::isfinite(n) ? sig(3, n) : std::string("∞"); }
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
@@ -109,7 +112,7 @@ VerdictData verdict_from(const DesignAssessment& a, double theta_step_deg) {
       r.criterion = "Model validity";
       r.value = a.warnings.empty() ? std::string("no warning")
                                    : std::to_string(a.warnings.size()) + (a.warnings.size() == 1 ? " warning" : " warnings");
-      r.value += "; R/b = " + fmt("%.3g", a.design.R / a.design.b) + ", strain " + fmt("%.2g", 100 * a.peak_strain) + " %";
+      r.value += "; R/b = " + sig(3, a.design.R / a.design.b) + ", strain " + sig(2, 100 * a.peak_strain) + " %";
       r.how = "Rod-model validity (MODEL.md §8): warns when R/b < 10 (curved beam: Winkler inner-fibre factor " +
               fmt("%.3f", a.winkler_factor) + "), when the peak strain σ/E exceeds 1 %, or when b/h is outside the "
               "range the torsion formula was checked on.";
@@ -120,24 +123,24 @@ VerdictData verdict_from(const DesignAssessment& a, double theta_step_deg) {
       const double mm_per_deg = m_to_mm(a.min_sensitivity) * deg_to_rad(1.0);
       const double at30 = rad_to_deg(angle_resolution_at(a, deg_to_rad(30.0)));
       r.value = std::string(a.monotonic ? "monotonic" : "NOT monotonic");
-      if (std::isfinite(at30)) r.value += ", δθ = " + fmt("%.2g", at30) + "° at 30°";
+      if (std::isfinite(at30)) r.value += ", δθ = " + sig(2, at30) + "° at 30°";
       if (a.dead_zone_rows > 0) r.value += ", dead zone to " + fmt("%.0f", rad_to_deg(a.dead_zone_end)) + "°";
       else r.value += ", no dead zone";
       r.how = "Calibration X_e(θ) over " + range + ": strictly monotonic?, smallest sensitivity |dX_e/dθ| (central "
               "difference of converged solves), angle resolution δθ = δ / |dX_e/dθ| for a sensor of δ = " +
               fmt("%g", m_to_mm(a.sensor_resolution)) + " mm, and the dead zone near full extension where δθ > 1°. "
-              "Smallest |dX_e/dθ| = " + fmt("%.3g", mm_per_deg) + " mm/° at θ = " +
+              "Smallest |dX_e/dθ| = " + sig(3, mm_per_deg) + " mm/° at θ = " +
               fmt("%.0f", rad_to_deg(a.theta_min_sensitivity)) + "°. Fails if X_e(θ) is not strictly monotonic.";
     } else {
       r.key = "burden";
       r.criterion = "Wearer burden";
       r.band = Band::Info;  // informative (no limit in §8)
-      r.value = "|Δτ_a| ≤ " + fmt("%.3g", a.max_d_tau_a) + " N·m (" + fmt("%.2g", a.pct_tau_a) + " %), |Δf_n| ≤ " +
-                fmt("%.3g", a.max_d_f_n) + " N";
-      r.how = "Largest change due to the ring over " + range + ": |τ_a − τ_a,noring| = " + fmt("%.3g", a.max_d_tau_a) +
-              " N·m (" + fmt("%.2g", a.pct_tau_a) + " % of the peak), |f_n − f_n,noring| = " + fmt("%.3g", a.max_d_f_n) +
-              " N (" + fmt("%.2g", a.pct_f_n) + " %), |f_θ − f_θ,noring| = " + fmt("%.3g", a.max_d_f_theta) + " N (" +
-              fmt("%.2g", a.pct_f_theta) + " %), inverse dynamics (6a-c).";
+      r.value = "|Δτ_a| ≤ " + sig(3, a.max_d_tau_a) + " N·m (" + sig(2, a.pct_tau_a) + " %), |Δf_n| ≤ " +
+                sig(3, a.max_d_f_n) + " N";
+      r.how = "Largest change due to the ring over " + range + ": |τ_a − τ_a,noring| = " + sig(3, a.max_d_tau_a) +
+              " N·m (" + sig(2, a.pct_tau_a) + " % of the peak), |f_n − f_n,noring| = " + sig(3, a.max_d_f_n) +
+              " N (" + sig(2, a.pct_f_n) + " %), |f_θ − f_θ,noring| = " + sig(3, a.max_d_f_theta) + " N (" +
+              sig(2, a.pct_f_theta) + " %), inverse dynamics (6a-c).";
     }
     if (!c.in_verdict) r.how += "\n(Shown for information: not part of the overall verdict.)";
     v.rows.push_back(std::move(r));

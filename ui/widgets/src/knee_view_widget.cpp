@@ -4,6 +4,7 @@
 
 #include "kneering/common/errors.hpp"
 #include "kneering/scene/knee_view.hpp"
+#include "kneering/widgets/glossary.hpp"
 
 namespace kneering::widgets {
 
@@ -15,7 +16,8 @@ KneeViewWidget::KneeViewWidget(QWidget* parent) : VtkGlWidget(parent), impl_(std
   addRenderer(impl_->view.renderer());
   setInteractive(false);  // a fixed sagittal drawing, laid out for its size
   setToolTip(tr("The knee in the sagittal plane at θ: the pin joint beside the chosen model (Model 3 for the pin); "
-                "the traces of the contact on the condyle and on the plateau show rolling and sliding"));
+                "the traces of the contact on the condyle and on the plateau show rolling and sliding") +
+             "\n" + glossary_line("ICR") + "\n" + glossary_line("IPTC") + "\n" + glossary_line("C_i"));
 }
 
 KneeViewWidget::~KneeViewWidget() = default;
@@ -32,8 +34,10 @@ void KneeViewWidget::show_result(const SolveResult& r, double font_scale, const 
   in.caption = caption;
   scene::KneeViewOptions opt;
   opt.font_scale = font_scale;
+  opt.dark_background = dark_;
   try {
     impl_->view.update(in, opt);
+    if (!dark_) impl_->view.renderer()->SetBackground(1, 1, 1);
   } catch (const InvalidInput&) {
     return;  // the state was validated before the solve; keep the last drawing
   }

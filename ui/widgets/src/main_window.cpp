@@ -17,6 +17,7 @@
 #include <QToolButton>
 
 #include "kneering/common/errors.hpp"
+#include "kneering/state/number_format.hpp"
 #include "kneering/widgets/controls_panel.hpp"
 #include "kneering/widgets/design_space_view.hpp"
 #include "kneering/widgets/knee_view_widget.hpp"
@@ -24,6 +25,7 @@
 #include "kneering/widgets/readouts_panel.hpp"
 #include "kneering/widgets/ring_view.hpp"
 #include "kneering/widgets/timeline_bar.hpp"
+#include "kneering/widgets/theme.hpp"
 #include "kneering/widgets/verdict_panel.hpp"
 
 namespace kneering::widgets {
@@ -31,13 +33,29 @@ namespace kneering::widgets {
 namespace {
 constexpr int kSweepDebounceMs = 250;    // a sweep starts when the design has been still this long
 constexpr int kMarkerIntervalMs = 100;   // the plots' marker moves at most 10 times a second (a plot frame costs about one view frame)
-constexpr int kProgressAfterMs = 1000;   // show the progress bar only for sweeps longer than this
+constexpr int kProgressAfterMs = 300;    // show the progress bar only for sweeps longer than this
 constexpr double kSceneFontScale = 0.75; // scene labels are sized for 1600 x 1000 images; the view is ~600 px
+constexpr auto kDockFeatures = QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                               QDockWidget::DockWidgetClosable;  // closable: View menu toggles
+
+// The status bar's line (number_format.hpp): "converged in 3 iterations,
+// residual 3.2e-11, 1.4 ms"; "cached" when the start was already converged.
+QString solve_status(const SolveResult& r) {
+  const ShootingSummary& s = r.ring.summary;
+  if (!s.IsSolutionUsable()) return QString::fromStdString(s.BriefReport());
+  const QString how = s.iterations == 0   ? QObject::tr("cached")
+                      : s.iterations == 1 ? QObject::tr("converged in 1 iteration")
+                                          : QObject::tr("converged in %1 iterations").arg(s.iterations);
+  return QObject::tr("%1, residual %2, %3")
+      .arg(how, QString::fromStdString(state::format_residual(s.residual)),
+           QString::fromStdString(state::format_si(r.wall_time_s, "s", 2)));
+}
 }  // namespace
 
 MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
     : QMainWindow(parent), options_(options), worker_(new SolveWorker) {
   setWindowTitle(tr("kneering — bio-joint knee and compliant ring sensor"));
+  install_compact_tooltips();
   view_ = new RingView;
   view_->setObjectName("ring_view");
   build_docks();
@@ -72,6 +90,7 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   });
 
   resize(1280, 800);
+  apply_palette_to_views();
   if (options_.use_settings) restore_settings();
   set_state(controls_->state());
 }
@@ -92,7 +111,7 @@ void MainWindow::build_docks() {
   auto* left = new QDockWidget(tr("Design"), this);
   left->setObjectName("dock_controls");
   left->setWidget(scroll);
-  left->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  left->setFeatures(kDockFeatures);
   addDockWidget(Qt::LeftDockWidgetArea, left);
 
   readouts_ = new ReadoutsPanel;
@@ -104,7 +123,7 @@ void MainWindow::build_docks() {
   auto* right = new QDockWidget(tr("Readouts"), this);
   right->setObjectName("dock_readouts");
   right->setWidget(rscroll);
-  right->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  right->setFeatures(kDockFeatures);
   addDockWidget(Qt::RightDockWidgetArea, right);
 
   plots_ = new PlotsView;
@@ -142,7 +161,7 @@ void MainWindow::build_docks() {
   auto* bottom = new QDockWidget(tr("Plots"), this);
   bottom->setObjectName("dock_plots");
   bottom->setWidget(plots_box);
-  bottom->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  bottom->setFeatures(kDockFeatures);
   addDockWidget(Qt::BottomDockWidgetArea, bottom);
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
@@ -165,6 +184,7 @@ void MainWindow::build_status_bar() {
   statusBar()->addWidget(status_, 1);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
+  build_busy_indicator();  // "solving… 1.2 s" with Cancel (main_window_look.cpp)
 }
 
 QString MainWindow::status_text() const { return status_->text(); }
@@ -189,7 +209,11 @@ void MainWindow::on_state_changed(const state::DesignState& s) {
   space_->set_state(s);
   apply_presentation();
   last_request_ = worker_->request(s);
-  if (camera) view_->set_camera(scene::camera_from_string(s.view.camera));
+  solve_requested();
+  if (camera) {
+    view_->set_camera(scene::camera_from_string(s.view.camera));
+    sync_camera_actions();
+  }
   if (view_only) show_scene();
   if (!swept_ || !state::same_ring_problem(*swept_, s) || swept_->sweep.step_deg != s.sweep.step_deg ||
       swept_->strength != s.strength)  // the stress plot's sigma_y, sigma_e lines
@@ -197,11 +221,13 @@ void MainWindow::on_state_changed(const state::DesignState& s) {
 }
 
 void MainWindow::on_solved(SolveResultPtr r) {
+  if (r->id <= dropped_up_to_) return;  // cancelled (main_window_look.cpp)
   last_result_ = r;
+  update_busy();
   if (r->usable) {
     last_good_ = r;
     readouts_->show_result(*r);
-    status_->setText(QString::fromStdString(r->ring.summary.BriefReport()));
+    status_->setText(solve_status(*r));
     mark_status_failed(false);
     show_scene();
     move_marker();

@@ -15,6 +15,7 @@
 
 #include "kneering/common/errors.hpp"
 #include "kneering/state/design_state_json.hpp"
+#include "kneering/widgets/glossary.hpp"
 #include "kneering/widgets/controls_panel.hpp"
 #include "kneering/widgets/main_window.hpp"
 #include "kneering/widgets/ring_view.hpp"
@@ -45,6 +46,8 @@ void MainWindow::build_menus() {
   auto* group = new QActionGroup(this);
   for (const std::string& name : state::camera_names()) {
     QAction* a = view->addAction(tr("Camera: %1").arg(QString::fromStdString(name)));
+    a->setObjectName(QString::fromStdString("camera_" + name));
+    a->setCheckable(true);  // the preset in use is checked (sync_camera_actions)
     group->addAction(a);
     connect(a, &QAction::triggered, this, [this, name] {
       state::DesignState s = state_;
@@ -57,9 +60,12 @@ void MainWindow::build_menus() {
   add_playback_actions(view);  // play (Space), steps (arrows), presentation mode
   view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+  add_theme_menu(view);  // light / dark / system (main_window_look.cpp)
+  sync_camera_actions();
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&Model summary"), this, &MainWindow::show_model_summary);
+  add_glossary_action(help, this);
   help->addAction(tr("&About kneering"), this, &MainWindow::show_about);
   rebuild_recent_menu();
 }

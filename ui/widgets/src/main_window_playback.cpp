@@ -18,11 +18,14 @@
 
 #include "kneering/common/errors.hpp"
 #include "kneering/motion/motion_file.hpp"
+#include "kneering/state/number_format.hpp"
 #include "kneering/widgets/animation_export.hpp"
 #include "kneering/widgets/controls_panel.hpp"
 #include "kneering/widgets/knee_view_widget.hpp"
 #include "kneering/widgets/main_window.hpp"
 #include "kneering/widgets/playback.hpp"
+#include "kneering/widgets/plots_view.hpp"
+#include "kneering/widgets/readouts_panel.hpp"
 #include "kneering/widgets/ring_view.hpp"
 #include "kneering/widgets/timeline_bar.hpp"
 #include "kneering/widgets/view_area.hpp"
@@ -213,13 +216,14 @@ void MainWindow::update_knee_view() {
                  .arg(mm(k.s_roll))
                  .arg(mm(k.s_slide));
   }
+  // M_t and X_e as the readouts show them (same digits, same units).
   area_->explanation()->setText(
-      tr("<b>θ = %1°</b> — %2; the ring twists (M_t = %3 N·mm) and its calf foot slides X_e = %4 mm "
+      tr("<b>θ = %1°</b> — %2; the ring twists (M_t = %3) and its calf foot slides X_e = %4 "
          "along the flexion axis: the sensor reading.")
-          .arg(r.state.theta_deg, 0, 'f', 1)
+          .arg(QString::fromStdString(state::format_fixed(r.state.theta_deg, 1)))
           .arg(knee)
-          .arg(r.ring.Mt * 1e3, 0, 'f', 1)
-          .arg(r.ring.Xe * 1e3, 0, 'f', 3));
+          .arg(readouts_->text("Mt").toHtmlEscaped())
+          .arg(readouts_->text("Xe").toHtmlEscaped()));
 }
 
 bool MainWindow::knee_view_drawn() const {
@@ -266,6 +270,10 @@ void MainWindow::apply_presentation() {
     area_->set_timeline_visible(motion_loaded());
     area_->set_mode(ViewArea::Mode::Ring);
   }
+  // Chart fonts scale with the rest (ui/scene ChartStyle::font_scale).
+  plots_->set_font_scale(on ? kPresentationFontFactor : 1.0);
+  timeline_->plots()->set_font_scale(on ? kPresentationFontFactor : 1.0);
+  fit_docks_to_fonts();  // the readouts never cut on the right
   show_scene();
 }
 

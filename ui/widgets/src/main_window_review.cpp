@@ -1,6 +1,7 @@
 // Main window: the design review docks, the Verdict panel and the Design
 // space map (docs/GUI.md §Design review).
 #include <QDockWidget>
+#include <QScrollArea>
 #include <QTimer>
 
 #include "kneering/widgets/design_space_view.hpp"
@@ -14,7 +15,15 @@ void MainWindow::build_review_docks() {
   verdict_->setObjectName("verdict_panel");
   auto* vdock = new QDockWidget(tr("Verdict"), this);
   vdock->setObjectName("dock_verdict");
-  vdock->setWidget(verdict_);
+  // In a scroll area: the rows wrap and grow in height (presentation fonts)
+  // and the dock scrolls as a whole when they do not fit.
+  auto* vscroll = new QScrollArea;
+  vscroll->setObjectName("verdict_scroll");
+  vscroll->setWidget(verdict_);
+  vscroll->setWidgetResizable(true);
+  vscroll->setFrameShape(QFrame::NoFrame);
+  vscroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  vdock->setWidget(vscroll);
   vdock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
                      QDockWidget::DockWidgetClosable);
   // Below the readouts.

@@ -84,6 +84,21 @@ void PlotsView::set_min_panel_size(int width_px, int height_px) {
   if (fig_) rebuild();
 }
 
+void PlotsView::set_dark(bool dark) {
+  if (dark == dark_) return;
+  dark_ = dark;
+  if (dark) impl_->renderer->SetBackground(0.11, 0.12, 0.14);  // as scene::apply_dark_background
+  else impl_->renderer->SetBackground(1, 1, 1);
+  if (fig_) rebuild();
+  else requestRender();
+}
+
+void PlotsView::set_font_scale(double scale) {
+  if (scale == font_scale_) return;
+  font_scale_ = scale;
+  if (fig_) rebuild();
+}
+
 int PlotsView::columns_for(int width, int n) const {
   n = std::max(1, n);
   if (n <= 3) return n;  // one row: the dock is wide and low
@@ -108,7 +123,8 @@ void PlotsView::resizeEvent(QResizeEvent* e) {
 void PlotsView::rebuild() {
   scene::ChartStyle style;
   style.marker_x = marker_;
-  style.font_scale = kFontScale;
+  style.font_scale = kFontScale * font_scale_;
+  style.theme = dark_ ? scene::ChartTheme::Dark : scene::ChartTheme::Light;
   FigureData shown = *fig_;
   if (!visible_.empty()) {
     shown.panels.clear();

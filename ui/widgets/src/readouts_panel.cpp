@@ -8,16 +8,17 @@
 #include <cmath>
 
 #include "kneering/common/units.hpp"
+#include "kneering/state/number_format.hpp"
+#include "kneering/widgets/glossary.hpp"
 
 namespace kneering::widgets {
 
 namespace {
-// Fixed decimals: solver noise (1e-21 mm) reads as 0, not as a number.
-QString fixed(double v, int decimals) {
-  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0;  // no "-0.000"
-  return QString::number(v, 'f', decimals);
-}
-QString num(double v, int precision = 5) { return QString::number(v, 'g', precision); }
+// Fixed decimals: solver noise (1e-21 mm) reads as 0, not as a number (number_format.hpp).
+QString fixed(double v, int decimals) { return QString::fromStdString(state::format_fixed(v, decimals)); }
+QString num(double v, int significant = 4) { return QString::fromStdString(state::format_sig(v, significant)); }
+// The tooltip, then the glossary's sentence for the term it shows.
+QString with_term(const QString& tip, const char* key) { return tip + "\n" + glossary_line(key); }
 QString vec(const Eigen::Vector3d& v, double scale, int decimals) {
   return QStringLiteral("(%1, %2, %3)").arg(fixed(v.x() * scale, decimals), fixed(v.y() * scale, decimals),
                                             fixed(v.z() * scale, decimals));
@@ -38,14 +39,15 @@ ReadoutsPanel::ReadoutsPanel(QWidget* parent) : QWidget(parent) {
 
   QGridLayout* ring = group(layout, tr("Ring, calf foot (s = L)"));
   add(ring, 0, "Xe", tr("X_e"), tr("Slide of the calf foot along X: X(L) − 2R, mm (Fig. 9)"));
-  add(ring, 1, "Ye", tr("Y_e"), tr("Prescribed Y(L), mm"));
-  add(ring, 2, "Ze", tr("Z_e"), tr("Prescribed Z(L), mm"));
+  add(ring, 1, "Ye", tr("Y_e"), with_term(tr("Prescribed Y(L), mm"), "offsets9"));
+  add(ring, 2, "Ze", tr("Z_e"), with_term(tr("Prescribed Z(L), mm"), "offsets9"));
   add(ring, 3, "Mt", tr("M_t"), tr("Twisting moment m(L)·X, N·mm"));
-  add(ring, 4, "Mt_norm", tr("M_t R/(E I33)"), tr("Normalized twisting moment (Fig. 8)"));
+  add(ring, 4, "Mt_norm", tr("M_t R/(E I33)"), with_term(tr("Normalized twisting moment (Fig. 8)"), "Mt_norm"));
   add(ring, 5, "nL", tr("n(L)"), tr("Internal force at the calf foot, thigh frame XYZ, N"));
   add(ring, 6, "mL", tr("m(L)"), tr("Internal moment at the calf foot, thigh frame XYZ, N·mm"));
 
-  QGridLayout* knee = group(layout, tr("Knee (6a-c)"));
+  QGridLayout* knee = group(layout, tr("Knee (6a–c)"));
+  knee->parentWidget()->setToolTip(glossary_line("6abc"));
   knee->addWidget(new QLabel(tr("<i>without ring</i>")), 0, 1);
   knee->addWidget(new QLabel(tr("<i>with ring</i>")), 0, 2);
   add(knee, 1, "f_n_free", tr("f_n"), tr("Normal joint force along e_r, N"));
@@ -54,8 +56,8 @@ ReadoutsPanel::ReadoutsPanel(QWidget* parent) : QWidget(parent) {
   add(knee, 2, "f_theta_ring", tr("f_θ"), tr("Tangential joint force along e_θ, N"), 2);
   add(knee, 3, "tau_a_free", tr("τ_a"), tr("Actuator torque about the flexion axis, N·m"));
   add(knee, 3, "tau_a_ring", tr("τ_a"), tr("Actuator torque about the flexion axis, N·m"), 2);
-  add(knee, 4, "contact", tr("contact"), tr("Contact position of the chosen knee model from the IPTC, mm"));
-  add(knee, 5, "h_slide", tr("h, s_slide"), tr("Model 3 clearance h (8) and slide s_slide (7), mm"));
+  add(knee, 4, "contact", tr("contact"), with_term(tr("Contact position of the chosen knee model from the IPTC, mm"), "IPTC"));
+  add(knee, 5, "h_slide", tr("h, s_slide"), with_term(tr("Model 3 clearance h (8) and slide s_slide (7), mm"), "fits8"));
 
   QGridLayout* stress = group(layout, tr("Peak stress along the ring"));
   add(stress, 0, "sigma_max", tr("σ normal"),
@@ -148,9 +150,9 @@ void ReadoutsPanel::show_result(const SolveResult& r) {
   set("status", s.summary.IsSolutionUsable() ? tr("converged") : tr("not converged"));
   values_["status"]->setToolTip(QString::fromStdString(s.summary.BriefReport()));
   mark_failed(false);
-  set("iterations", QString::number(s.summary.iterations));
-  set("residual", num(s.summary.residual, 3));
-  set("time", fixed(r.wall_time_s * 1e3, 2) + " ms");
+  set("iterations", s.summary.iterations == 0 ? tr("0 (cached)") : QString::number(s.summary.iterations));
+  set("residual", QString::fromStdString(state::format_residual(s.summary.residual)));
+  set("time", QString::fromStdString(state::format_si(r.wall_time_s, "s", 3)));
   for (QLabel* l : values_) l->setEnabled(true);
 }
 

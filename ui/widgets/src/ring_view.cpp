@@ -2,6 +2,8 @@
 
 #include <vtkRenderer.h>
 
+#include "kneering/scene/image_style.hpp"
+
 namespace kneering::widgets {
 
 namespace {
@@ -22,6 +24,10 @@ RingView::~RingView() = default;
 
 void RingView::show_input(const scene::SceneInput& input, const scene::SceneOptions& options) {
   scene_.update(input, options);
+  // The scene re-syncs every colour from a fresh build on update, so this is
+  // applied to the scene's own colours each time (never twice over).
+  if (dark_) scene::apply_dark_background(scene_.renderer());
+  else scene_.renderer()->SetBackground(1.0, 1.0, 1.0);
   has_input_ = true;
   if (!camera_placed_) {
     scene_.set_camera(preset_);

@@ -21,6 +21,8 @@ namespace kneering::widgets {
 namespace {
 constexpr int kSliderPerSecond = 1000;  // the time slider counts milliseconds
 constexpr int kMarkerIntervalMs = 100;  // as the θ plots: at most 10 marker moves a second
+constexpr int kMinSliderPx = 200;       // a usable slider at 1280 px wide (issue 16)
+constexpr int kMinPlotsPx = 80;         // the motion plots may shrink to this; ViewArea caps them at 40 %
 const double kSpeeds[] = {0.25, 0.5, 1.0, 1.5, 2.0};
 
 // Linear interpolation of y(x) on an increasing grid; nullopt outside it.
@@ -65,10 +67,11 @@ TimelineBar::TimelineBar(Playback* playback, QWidget* parent) : QWidget(parent),
   play_->setCheckable(true);
   forward_ = make(QStyle::SP_MediaSkipForward, tr("One frame forward (Right arrow)"));
   slider_ = new QSlider(Qt::Horizontal);
+  slider_->setObjectName("timeline_slider");
+  slider_->setMinimumWidth(kMinSliderPx);
   slider_->setToolTip(tr("Time: drag to go to a moment of the motion"));
   time_ = new QLabel;
   time_->setObjectName("timeline_time");
-  time_->setMinimumWidth(fontMetrics().horizontalAdvance("t = 00.000 / 00.000 s   θ = 000.0°   ω = -00.00 rad/s") + 8);
   speed_ = new QComboBox;
   for (double s : kSpeeds) speed_->addItem(QString("×%1").arg(s), s);
   speed_->setCurrentIndex(2);
@@ -78,25 +81,31 @@ TimelineBar::TimelineBar(Playback* playback, QWidget* parent) : QWidget(parent),
   loop_->setToolTip(tr("Start again at the end"));
   close_ = make(QStyle::SP_DialogCloseButton, tr("Close the motion and return to the θ slider"));
 
+  // Two rows, so that the slider keeps its width and nothing covers the
+  // readout at 1280 px: the controls and the slider; the name and the readout.
   auto* row = new QHBoxLayout;
-  row->setContentsMargins(6, 2, 6, 2);
-  row->addWidget(title_);
+  row->setContentsMargins(6, 2, 6, 0);
   row->addWidget(back_);
   row->addWidget(play_);
   row->addWidget(forward_);
   row->addWidget(slider_, 1);
-  row->addWidget(time_);
   row->addWidget(speed_);
   row->addWidget(loop_);
   row->addWidget(close_);
+  auto* readout = new QHBoxLayout;
+  readout->setContentsMargins(8, 0, 6, 2);
+  readout->addWidget(title_);
+  readout->addSpacing(12);
+  readout->addWidget(time_, 1);
   plots_ = new PlotsView;
   plots_->setObjectName("motion_plots");
-  plots_->setMinimumHeight(150);
+  plots_->setMinimumHeight(kMinPlotsPx);
   plots_->hide();
   auto* col = new QVBoxLayout(this);
   col->setContentsMargins(0, 0, 0, 0);
   col->setSpacing(0);
   col->addLayout(row);
+  col->addLayout(readout);
   col->addWidget(plots_, 1);
 
   connect(play_, &QToolButton::clicked, this, [this] {

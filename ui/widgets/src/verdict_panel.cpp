@@ -5,6 +5,8 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include "kneering/state/number_format.hpp"
+#include "kneering/widgets/glossary.hpp"
 #include "kneering/widgets/review_runner.hpp"
 
 namespace kneering::widgets {
@@ -147,8 +149,10 @@ void VerdictPanel::show_verdict(std::shared_ptr<const state::VerdictData> v, con
   overall_->setStyleSheet(band_style(v->overall));
   for (auto& [key, r] : rows_) {
     const state::VerdictRow* vr = v->row(key.toStdString());
-    const QString tip = vr ? QString::fromStdString(vr->how) : QString();
-    r.value->setText(vr ? QString::fromStdString(vr->value) : QStringLiteral("–"));
+    QString tip = vr ? QString::fromStdString(vr->how) : QString();
+    if (key == "strength" && vr) tip += "\n" + glossary_line("theta_max_safe");
+    // Wraps between expressions, never inside "n_y = 2.3".
+    r.value->setText(vr ? QString::fromStdString(state::keep_expressions_together(vr->value)) : QStringLiteral("–"));
     r.band->setText(vr ? band_label(vr->band) : QStringLiteral("–"));
     r.band->setStyleSheet(band_style(vr ? vr->band : state::Band::Info) +
                           QStringLiteral(" border-radius: 3px; padding: 2px;"));
@@ -175,7 +179,7 @@ void VerdictPanel::show_error(const QString& message) {
 
 QString VerdictPanel::value_text(const QString& key) const {
   for (const auto& [k, r] : rows_)
-    if (k == key) return r.value->text();
+    if (k == key) return QString(r.value->text()).replace(QChar(0x00A0), ' ');
   return {};
 }
 QString VerdictPanel::band_text(const QString& key) const {

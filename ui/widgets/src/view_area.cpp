@@ -3,7 +3,9 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QTabBar>
+#include <QResizeEvent>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace kneering::widgets {
 
@@ -23,7 +25,7 @@ ViewArea::ViewArea(QWidget* ring, QWidget* knee, QWidget* timeline, QWidget* par
   explanation_->setWordWrap(true);
   explanation_->setContentsMargins(8, 4, 8, 4);
   explanation_->hide();
-  auto* views = new QHBoxLayout;
+  auto* views = views_ = new QBoxLayout(QBoxLayout::LeftToRight);
   views->setContentsMargins(0, 0, 0, 0);
   views->setSpacing(2);
   views->addWidget(ring_, 1);
@@ -52,5 +54,17 @@ void ViewArea::set_mode(Mode m) {
 }
 
 void ViewArea::set_timeline_visible(bool on) { timeline_->setVisible(on); }
+
+// The timeline (with a motion's plots) takes at most 40 % of the height, so
+// that the views keep the rest; both views side by side while each keeps a
+// landscape shape, else one above the other (presentation mode at 1280 px:
+// the knee view's two titles need the width).
+void ViewArea::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  timeline_->setMaximumHeight(std::max(timeline_->minimumSizeHint().height(), static_cast<int>(0.4 * height())));
+  const int views_h = std::max(1, height() - tabs_->height() - (explanation_->isVisible() ? explanation_->height() : 0) -
+                                      (timeline_->isVisible() ? timeline_->height() : 0));
+  views_->setDirection(width() >= 2 * views_h ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+}
 
 }  // namespace kneering::widgets

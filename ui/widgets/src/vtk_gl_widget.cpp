@@ -7,6 +7,7 @@
 #include <QToolTip>
 #include <QVBoxLayout>
 
+#include "kneering/widgets/theme.hpp"
 #include "vtk_gl_window.hpp"
 
 namespace kneering::widgets {
@@ -35,7 +36,7 @@ VtkGlWidget::VtkGlWidget(QWidget* parent) : QWidget(parent), window_(new VtkGlWi
   connect(window_, &VtkGlWindow::resetRequested, this, &VtkGlWidget::resetRequested);
   // A native window gets no QWidget tooltip events: show this widget's tooltip ourselves.
   connect(window_, &VtkGlWindow::hovered, this, [this](QPoint global) {
-    if (!toolTip().isEmpty()) QToolTip::showText(global, toolTip(), this);
+    if (!toolTip().isEmpty()) QToolTip::showText(global, compact_tooltip(toolTip()), this);
   });
   connect(window_, &VtkGlWindow::hoverEnded, this, [] { QToolTip::hideText(); });
 }

@@ -24,6 +24,7 @@ class KneeViewWidget : public VtkGlWidget {
   // caption is added to the title (e.g. "t = 0.50 s").
   void show_result(const SolveResult& r, double font_scale, const std::string& caption = {});
   bool has_input() const { return has_input_; }
+  void set_dark_background(bool dark) { dark_ = dark; }  // from the next show_result
   // The panels drawn for a chosen knee model: the pin beside it (Model 3
   // beside the pin).
   static std::vector<KneeModel> models_for(KneeModel chosen);
@@ -32,7 +33,7 @@ class KneeViewWidget : public VtkGlWidget {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  bool has_input_ = false;
+  bool has_input_ = false, dark_ = false;
 };
 
 }  // namespace kneering::widgets

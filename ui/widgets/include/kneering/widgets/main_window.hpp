@@ -105,6 +105,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void changeEvent(QEvent* e) override;  // palette: the views follow (main_window_look.cpp)
 
  private:
   void build_docks();
@@ -140,6 +141,16 @@ class MainWindow : public QMainWindow {
   void export_csv_dialog();
   void show_model_summary();
   void show_about();
+  // main_window_look.cpp: theme, glossary, camera checks, the busy indicator,
+  // presentation layout.
+  void add_theme_menu(QMenu* view);
+  void apply_palette_to_views();
+  void sync_camera_actions();
+  void build_busy_indicator();
+  void solve_requested();
+  void update_busy();
+  void cancel_solve();
+  void fit_docks_to_fonts();
 
   MainWindowOptions options_;
   state::DesignState state_;
@@ -180,6 +191,12 @@ class MainWindow : public QMainWindow {
   QString motion_path_;  // the loaded motion file
   QFont font_before_presentation_;
   long frames_skipped_ = 0, knee_frames_at_result_ = 0;
+  QTimer* busy_timer_ = nullptr;
+  QElapsedTimer busy_clock_;
+  QLabel* busy_label_ = nullptr;
+  QToolButton* busy_cancel_ = nullptr;
+  quint64 dropped_up_to_ = 0;  // results of requests up to this id are discarded (Cancel)
+  bool dark_views_ = false;
 };
 
 }  // namespace kneering::widgets

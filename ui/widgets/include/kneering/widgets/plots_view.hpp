@@ -27,6 +27,10 @@ class PlotsView : public VtkGlWidget {
   // minimum height of rows x height_px, for a QScrollArea around the view.
   // Not set: more than 3 panels in two rows, no minimum height.
   void set_min_panel_size(int width_px, int height_px);
+  // Dark: the charts' dark theme on a dark background. font_scale: 1 is the
+  // dock's normal size (presentation mode enlarges it).
+  void set_dark(bool dark);
+  void set_font_scale(double scale);
   // Panels per row and rows of the last build (for tests).
   int columns() const { return columns_; }
   int rows() const { return rows_; }
@@ -53,6 +57,8 @@ class PlotsView : public VtkGlWidget {
   long drawn_at_ = 0;                     // framesRendered() when the last change is drawn
   int min_panel_w_ = 0, min_panel_h_ = 0;  // 0: no grid rule
   int columns_ = 0, rows_ = 0;
+  bool dark_ = false;
+  double font_scale_ = 1.0;
 };
 
 }  // namespace kneering::widgets

@@ -22,6 +22,9 @@ class RingView : public VtkGlWidget {
   bool has_input() const { return has_input_; }
   void set_camera(scene::CameraPreset preset);
   void reset_view();  // the current preset again
+  // Dark background and light inks (scene::apply_dark_background) from the
+  // next show_input on; light: the scene's own white.
+  void set_dark_background(bool dark) { dark_ = dark; }
   // Widget coordinates (logical pixels, origin top-left) of a point given in
   // the thigh frame in metres, under the current camera; for tests and overlays.
   QPointF project(const Eigen::Vector3d& world) const;
@@ -33,7 +36,7 @@ class RingView : public VtkGlWidget {
   void on_clicked(int x, int y);
   scene::Scene scene_;
   scene::CameraPreset preset_ = scene::CameraPreset::Iso;
-  bool has_input_ = false, camera_placed_ = false;
+  bool has_input_ = false, camera_placed_ = false, dark_ = false;
 };
 
 }  // namespace kneering::widgets

@@ -5,6 +5,7 @@
 // switch only hides the other native GL window.
 #include <QWidget>
 
+class QBoxLayout;
 class QLabel;
 class QTabBar;
 
@@ -24,8 +25,12 @@ class ViewArea : public QWidget {
  signals:
   void mode_changed(kneering::widgets::ViewArea::Mode m);
 
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
+
  private:
   QWidget *ring_, *knee_, *timeline_;
+  QBoxLayout* views_;
   QTabBar* tabs_;
   QLabel* explanation_;
   Mode mode_ = Mode::Ring;

@@ -1,0 +1,257 @@
+// What a person sees (issue 16): presentation mode and a loaded motion at
+// 1280x800 and 1920x1080 without a clipped text (the widget layer of
+// --label-boxes), the window keeping its size, a usable timeline slider and
+// the 3D view's share of the centre; the View menu's dock toggles and camera
+// check; the dark palette on the 3D view (pixels); compact tooltips; Qt's own
+// command-line options; the busy indicator of a long solve.
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QHelpEvent>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QProcess>
+#include <QSlider>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTextStream>
+#include <QToolButton>
+#include <QToolTip>
+#include <cmath>
+#include <numbers>
+
+#include "kneering/state/label_boxes.hpp"
+#include "kneering/widgets/controls_panel.hpp"
+#include "kneering/widgets/ring_view.hpp"
+#include "kneering/widgets/theme.hpp"
+#include "kneering/widgets/timeline_bar.hpp"
+#include "kneering/widgets/view_area.hpp"
+#include "kneering/widgets/widget_label_boxes.hpp"
+#include "window_fixture.hpp"
+
+namespace kneering::test {
+namespace {
+
+// θ(t) = 40 + 30 sin(2π t) deg over 2 s at 100 Hz.
+QString write_motion(const QTemporaryDir& dir) {
+  const QString path = dir.filePath("knee_motion_sine.csv");
+  QFile f(path);
+  EXPECT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Text));
+  QTextStream out(&f);
+  out << "t_s,theta_deg\n";
+  for (int i = 0; i <= 200; ++i) out << i / 100.0 << "," << 40 + 30 * std::sin(2 * std::numbers::pi * i / 100.0) << "\n";
+  return path;
+}
+
+std::string clipped_texts(const std::vector<state::LabelBox>& boxes) {
+  std::string out;
+  for (const auto& b : boxes)
+    if (b.clipped)
+      out += "  '" + b.text + "' at " + std::to_string(int(b.x)) + "," + std::to_string(int(b.y)) + " " +
+             std::to_string(int(b.w)) + "x" + std::to_string(int(b.h)) + "\n";
+  return out;
+}
+
+bool wait_for(const std::function<bool()>& done, int timeout_ms) {
+  QElapsedTimer c;
+  c.start();
+  while (!done()) {
+    if (c.elapsed() > timeout_ms) return false;
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+  }
+  return true;
+}
+
+class LayoutTest : public WindowTest, public ::testing::WithParamInterface<QSize> {
+ protected:
+  void SetUp() override {
+    WindowTest::SetUp();
+    window->resize(GetParam());
+    ASSERT_TRUE(window->wait_until_idle(kSettleMs));
+  }
+  // The widget layer has texts, none clipped, and the window kept its size.
+  void expect_readable(const char* state) {
+    QTest::qWait(50);
+    ASSERT_TRUE(window->wait_until_idle(kSettleMs));
+    EXPECT_EQ(window->size(), GetParam()) << state << ": the window changed its size";
+    EXPECT_LE(window->minimumSizeHint().width(), 1280) << state;
+    EXPECT_LE(window->minimumSizeHint().height(), 800) << state;
+    const auto boxes = widgets::window_label_boxes(*window);
+    int widget_texts = 0;
+    for (const auto& b : boxes) widget_texts += b.layer == state::LabelLayer::Widget;
+    EXPECT_GT(widget_texts, 40) << state << ": the widget layer lists the window's texts";
+    EXPECT_EQ(clipped_texts(boxes), "") << state << " at " << GetParam().width() << "x" << GetParam().height();
+  }
+  // The 3D view's share of the centre's height.
+  double view_share() const {
+    return double(window->ring_view()->height()) / window->view_area()->height();
+  }
+};
+
+TEST_P(LayoutTest, PresentationModeHasNoClippedTextAndKeepsTheWindowSize) {
+  expect_readable("normal");
+  window->set_presentation(true);
+  expect_readable("presentation");
+  EXPECT_TRUE(window->ring_view()->isVisible());
+  // The knee view shown beside or under the ring: both views are drawn and
+  // have a usable size.
+  EXPECT_GE(window->ring_view()->height(), 200);
+  window->set_presentation(false);
+  expect_readable("after presentation");
+}
+
+TEST_P(LayoutTest, OpeningAMotionKeepsTheWindowTheSliderAndTheView) {
+  QTemporaryDir dir;
+  QString error;
+  ASSERT_TRUE(window->open_motion(write_motion(dir), &error)) << error.toStdString();
+  expect_readable("motion");
+  auto* slider = window->timeline()->findChild<QSlider*>("timeline_slider");
+  ASSERT_TRUE(slider);
+  EXPECT_GE(slider->width(), 200);
+  EXPECT_GE(view_share(), 0.4) << "3D view " << window->ring_view()->height() << " of " << window->view_area()->height();
+  // The speed box never covers the time readout.
+  const QRect speed(window->timeline()->speed_box()->mapTo(window.get(), QPoint()), window->timeline()->speed_box()->size());
+  auto* time = window->timeline()->findChild<QLabel*>("timeline_time");
+  ASSERT_TRUE(time);
+  const QRect readout(time->mapTo(window.get(), QPoint()), time->size());
+  EXPECT_FALSE(speed.intersects(readout));
+  window->set_presentation(true);
+  expect_readable("motion in presentation");
+  EXPECT_GE(slider->width(), 200);
+  EXPECT_GE(view_share(), 0.4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, LayoutTest, ::testing::Values(QSize(1280, 800), QSize(1920, 1080)),
+                         [](const auto& info) {
+                           return std::to_string(info.param.width()) + "x" + std::to_string(info.param.height());
+                         });
+
+TEST_F(WindowTest, ViewMenuDockTogglesWorkAndTheCameraInUseIsChecked) {
+  for (const char* name : {"dock_controls", "dock_readouts", "dock_plots", "dock_verdict"}) {
+    auto* dock = window->findChild<QDockWidget*>(name);
+    ASSERT_TRUE(dock) << name;
+    QAction* toggle = dock->toggleViewAction();
+    EXPECT_TRUE(toggle->isEnabled()) << name << " is greyed";
+    ASSERT_TRUE(dock->isVisible()) << name;
+    toggle->trigger();
+    EXPECT_FALSE(dock->isVisible()) << name;
+    toggle->trigger();
+    EXPECT_TRUE(dock->isVisible()) << name;
+  }
+  auto* iso = window->findChild<QAction*>("camera_iso");
+  auto* top = window->findChild<QAction*>("camera_top");
+  ASSERT_TRUE(iso && top);
+  EXPECT_TRUE(iso->isChecked()) << "the default preset";
+  top->trigger();
+  EXPECT_EQ(window->state().view.camera, "top");
+  EXPECT_TRUE(top->isChecked());
+  EXPECT_FALSE(iso->isChecked());
+  state::DesignState s = window->state();
+  s.view.camera = "side";
+  window->set_state(s);  // from a session or the Design dock
+  EXPECT_TRUE(window->findChild<QAction*>("camera_side")->isChecked());
+}
+
+// The mean grey of the view's four corner patches (the background there).
+double corner_lightness(const QImage& image) {
+  double sum = 0;
+  int n = 0;
+  for (int cx : {4, image.width() - 14})
+    for (int cy : {4, image.height() - 14})
+      for (int x = cx; x < cx + 10; ++x)
+        for (int y = cy; y < cy + 10; ++y, ++n) sum += QColor(image.pixel(x, y)).lightnessF();
+  return sum / n;
+}
+
+TEST_F(WindowTest, DarkPaletteDarkensTheSceneBackground) {
+  const double light = corner_lightness(window->grab_view());
+  widgets::apply_theme(widgets::Theme::Dark);
+  ASSERT_TRUE(window->wait_until_idle(kSettleMs));
+  QTest::qWait(100);
+  const double dark = corner_lightness(window->grab_view());
+  widgets::apply_theme(widgets::Theme::Light);
+  ASSERT_TRUE(window->wait_until_idle(kSettleMs));
+  QTest::qWait(100);
+  const double back = corner_lightness(window->grab_view());
+  widgets::apply_theme(widgets::Theme::System);
+  EXPECT_GT(light, 0.9) << "the light scene is white";
+  EXPECT_LT(dark, 0.25) << "a dark desktop gets a dark scene, not a white hole";
+  EXPECT_GT(back, 0.9) << "and back";
+}
+
+TEST_F(WindowTest, TooltipsAreCompact) {
+  QWidget* w = window->readouts()->findChildren<QLabel*>().front();
+  w->setToolTip(QString("A long explanation ").repeated(12));
+  QHelpEvent e(QEvent::ToolTip, QPoint(2, 2), w->mapToGlobal(QPoint(2, 2)));
+  QApplication::sendEvent(w, &e);
+  ASSERT_TRUE(QToolTip::isVisible());
+  const QStringList lines = QToolTip::text().split('\n');
+  EXPECT_GE(lines.size(), 4);
+  for (const QString& l : lines) EXPECT_LE(l.size(), 60) << l.toStdString();
+  QToolTip::hideText();
+}
+
+TEST_F(WindowTest, ALongSolveShowsThatItRunsAndCancelBringsTheLastDesignBack) {
+  const state::DesignState before = window->state();
+  state::DesignState slow = before;
+  slow.solver.nodes = 80;
+  slow.solver.steps_per_segment = 300;
+  slow.theta_deg = 70;
+  window->set_state(slow);
+  auto* label = window->findChild<QLabel*>("busy_label");
+  auto* cancel = window->findChild<QToolButton*>("busy_cancel");
+  ASSERT_TRUE(label && cancel);
+  const bool shown = wait_for([&] { return label->isVisible() || window->idle(); }, kSettleMs);
+  ASSERT_TRUE(shown);
+  if (!label->isVisible()) GTEST_SKIP() << "the solve took less than 300 ms on this machine";
+  EXPECT_TRUE(label->text().startsWith(QString::fromUtf8("solving…"))) << label->text().toStdString();
+  EXPECT_TRUE(cancel->isVisible());
+  EXPECT_TRUE(window->readouts()->graphicsEffect()) << "the readouts are dimmed";
+  cancel->click();
+  EXPECT_FALSE(label->isVisible());
+  EXPECT_FALSE(window->readouts()->graphicsEffect());
+  EXPECT_EQ(window->state().solver.nodes, before.solver.nodes) << "the last solved design is back";
+  EXPECT_EQ(window->state().theta_deg, before.theta_deg);
+  ASSERT_TRUE(window->wait_until_idle(kSettleMs));
+  EXPECT_TRUE(window->last_result()->state.solver.nodes == before.solver.nodes) << "the slow result was dropped";
+}
+
+// Qt's own options pass through (-style, -stylesheet, -platformtheme, -reverse);
+// --label-boxes writes the texts of the screenshot.
+TEST(GuiCommandLine, QtOptionsAreAcceptedAndLabelBoxesAreWritten) {
+  QTemporaryDir dir;
+  const QString png = dir.filePath("w.png"), json = dir.filePath("w.json"), qss = dir.filePath("s.qss");
+  {
+    QFile f(qss);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("QLabel#explanation { font-weight: bold; }\n");
+  }
+  QProcess p;
+  p.start(KNEERING_GUI_EXE, {"-style", "Fusion", "-stylesheet", qss, "-platformtheme=none", "--reverse",
+                             "--screenshot", png, "--label-boxes", json, "--size", "1280x800", "--presentation"});
+  ASSERT_TRUE(p.waitForFinished(180000));
+  EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+  EXPECT_TRUE(QFile::exists(png));
+  QFile f(json);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  const auto boxes = state::parse_label_boxes(f.readAll().toStdString());
+  bool readouts = false;
+  for (const auto& b : boxes) {
+    readouts = readouts || (b.layer == state::LabelLayer::Widget && b.text == "Readouts");
+    EXPECT_GE(b.x, 0) << b.text;
+    EXPECT_LE(b.x + b.w, 1280 + 0.5) << b.text;
+    EXPECT_LE(b.y + b.h, 800 + 0.5) << b.text;
+  }
+  EXPECT_TRUE(readouts) << "the dock title is listed";
+  QProcess bad;
+  bad.start(KNEERING_GUI_EXE, {"--label-boxes", json});
+  ASSERT_TRUE(bad.waitForFinished(60000));
+  EXPECT_EQ(bad.exitCode(), 2) << "--label-boxes without --screenshot is refused";
+}
+
+}  // namespace
+}  // namespace kneering::test
