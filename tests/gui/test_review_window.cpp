@@ -140,8 +140,8 @@ TEST_F(WindowTest, EditsRespondWhileTheMapComputes) {
     bool fired = false;
     clock.start();
     QTimer::singleShot(0, [&] { fired = true; });
-    ASSERT_TRUE(wait_for([&] { return fired; }, 5000));
-    EXPECT_LT(clock.elapsed(), 500) << "the UI thread was blocked";
+    // Only a hang fails (no timed assertions; the gap is bench_gui's BM_EventLoopGap).
+    ASSERT_TRUE(wait_for([&] { return fired; }, 5000)) << "the UI thread was blocked";
   }
   EXPECT_TRUE(space->busy()) << "the map finished too soon to show anything";
   std::printf("solve while the map computes: worst %.0f ms\n", worst_ms);
