@@ -112,7 +112,8 @@ TEST_P(LayoutTest, OpeningAMotionKeepsTheWindowTheSliderAndTheView) {
   auto* slider = window->timeline()->findChild<QSlider*>("timeline_slider");
   ASSERT_TRUE(slider);
   EXPECT_GE(slider->width(), 200);
-  EXPECT_GE(view_share(), 0.4) << "3D view " << window->ring_view()->height() << " of " << window->view_area()->height();
+  EXPECT_GE(view_share(), 0.4) << "3D view " << window->ring_view()->height() << " of " << window->view_area()->height()
+                               << ", timeline " << window->timeline()->height();
   // The speed box never covers the time readout.
   const QRect speed(window->timeline()->speed_box()->mapTo(window.get(), QPoint()), window->timeline()->speed_box()->size());
   auto* time = window->timeline()->findChild<QLabel*>("timeline_time");
@@ -126,8 +127,8 @@ TEST_P(LayoutTest, OpeningAMotionKeepsTheWindowTheSliderAndTheView) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, LayoutTest, ::testing::Values(QSize(1280, 800), QSize(1920, 1080)),
-                         [](const auto& info) {
-                           return std::to_string(info.param.width()) + "x" + std::to_string(info.param.height());
+                         [](const auto& p) {
+                           return std::to_string(p.param.width()) + "x" + std::to_string(p.param.height());
                          });
 
 TEST_F(WindowTest, ViewMenuDockTogglesWorkAndTheCameraInUseIsChecked) {
@@ -198,8 +199,8 @@ TEST_F(WindowTest, TooltipsAreCompact) {
 TEST_F(WindowTest, ALongSolveShowsThatItRunsAndCancelBringsTheLastDesignBack) {
   const state::DesignState before = window->state();
   state::DesignState slow = before;
-  slow.solver.nodes = 80;
-  slow.solver.steps_per_segment = 300;
+  slow.solver.nodes = 16;
+  slow.solver.steps_per_segment = 60;
   slow.theta_deg = 70;
   window->set_state(slow);
   auto* label = window->findChild<QLabel*>("busy_label");

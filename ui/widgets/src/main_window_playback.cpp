@@ -13,6 +13,7 @@
 #include <QSlider>
 #include <QDoubleSpinBox>
 #include <QStatusBar>
+#include <QTimer>
 #include <algorithm>
 #include <cmath>
 
@@ -264,6 +265,8 @@ void MainWindow::apply_presentation() {
     }
     area_->set_mode(ViewArea::Mode::Both);
   } else {
+    for (const char* name : {"dock_controls", "dock_readouts"})  // the large font's widths must not grow the window
+      if (auto* d = findChild<QDockWidget*>(name); d && d->widget()) d->widget()->setMinimumWidth(0);
     setFont(font_before_presentation_);
     restoreState(docks_before_presentation_);
     area_->explanation()->hide();
@@ -274,6 +277,7 @@ void MainWindow::apply_presentation() {
   plots_->set_font_scale(on ? kPresentationFontFactor : 1.0);
   timeline_->plots()->set_font_scale(on ? kPresentationFontFactor : 1.0);
   fit_docks_to_fonts();  // the readouts never cut on the right
+  QTimer::singleShot(0, this, &MainWindow::fit_docks_to_fonts);  // once the new font's layouts are computed
   show_scene();
 }
 

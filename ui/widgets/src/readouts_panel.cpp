@@ -3,6 +3,7 @@
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QEvent>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -103,15 +104,28 @@ QLabel* ReadoutsPanel::add(QGridLayout* grid, int row, const QString& key, const
   value->setTextInteractionFlags(Qt::TextSelectableByMouse);
   value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   const bool wide = col == 1 && !key.endsWith("_free");
-  static const QStringList vectors{"nL", "mL", "pick_p", "pick_n", "pick_m", "pick_k", "pick_stress"};
-  static const QStringList peaks{"sigma_max", "tau_max", "von_mises"};
-  if (vectors.contains(key))  // room for three numbers, so that the dock does not clip them
-    value->setMinimumWidth(value->fontMetrics().horizontalAdvance(QStringLiteral("(-888.88, -888.88, -888.88) N·mm")));
-  if (peaks.contains(key))
-    value->setMinimumWidth(value->fontMetrics().horizontalAdvance(QStringLiteral("8888.8 MPa at s = 888.8 mm")));
   grid->addWidget(value, row, col, 1, wide ? 2 : 1);
   values_[key] = value;
+  fit_width(key, value);
   return value;
+}
+
+// Room for the longest text a value can take at the label's font, so that
+// the dock (which is as wide as this panel asks) never clips it.
+void ReadoutsPanel::fit_width(const QString& key, QLabel* value) {
+  static const QStringList vectors{"nL", "mL", "pick_p", "pick_n", "pick_m", "pick_k", "pick_stress"};
+  static const QStringList peaks{"sigma_max", "tau_max", "von_mises"};
+  const QFontMetrics fm(value->font());
+  if (vectors.contains(key))  // three numbers
+    value->setMinimumWidth(fm.horizontalAdvance(QStringLiteral("(-888.88, -888.88, -888.88) N·mm")) + 4);
+  else if (peaks.contains(key))
+    value->setMinimumWidth(fm.horizontalAdvance(QStringLiteral("8888.8 MPa at s = 888.8 mm")) + 4);
+}
+
+void ReadoutsPanel::changeEvent(QEvent* e) {
+  QWidget::changeEvent(e);
+  if (e->type() != QEvent::FontChange) return;
+  for (auto it = values_.begin(); it != values_.end(); ++it) fit_width(it.key(), it.value());
 }
 
 QString ReadoutsPanel::text(const QString& key) const {

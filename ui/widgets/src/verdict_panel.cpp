@@ -2,6 +2,7 @@
 
 #include <QGridLayout>
 #include <QLabel>
+#include <QEvent>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -61,6 +62,7 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent), runner_(new Revie
     r.value = new QLabel(QStringLiteral("–"));
     r.value->setWordWrap(true);
     r.value->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    r.value->installEventFilter(this);
     r.band = new QLabel(QStringLiteral("–"));
     r.band->setAlignment(Qt::AlignCenter);
     r.band->setMinimumWidth(r.band->fontMetrics().horizontalAdvance(QStringLiteral("marginal")) + 16);
@@ -102,6 +104,18 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent), runner_(new Revie
 }
 
 VerdictPanel::~VerdictPanel() = default;
+
+// QGridLayout gives a wrapped label its minimum height, not its height for
+// the width it got: the row is cut (presentation fonts). Ask for that height.
+bool VerdictPanel::eventFilter(QObject* watched, QEvent* e) {
+  if (e->type() == QEvent::Resize || e->type() == QEvent::FontChange) {
+    if (auto* l = qobject_cast<QLabel*>(watched); l && l->wordWrap()) {
+      const int need = l->heightForWidth(l->width());
+      if (need > 0 && need != l->minimumHeight()) l->setMinimumHeight(need);
+    }
+  }
+  return QWidget::eventFilter(watched, e);
+}
 
 VerdictPanel::Row& VerdictPanel::row(const QString& key) {
   for (auto& [k, r] : rows_)

@@ -56,15 +56,14 @@ void ViewArea::set_mode(Mode m) {
 void ViewArea::set_timeline_visible(bool on) { timeline_->setVisible(on); }
 
 // The timeline (with a motion's plots) takes at most 40 % of the height, so
-// that the views keep the rest; both views side by side while each keeps a
-// landscape shape, else one above the other (presentation mode at 1280 px:
-// the knee view's two titles need the width).
+// that the views keep the rest; both views side by side unless each would be
+// narrower than 0.6 of its height (then one above the other).
 void ViewArea::resizeEvent(QResizeEvent* e) {
   QWidget::resizeEvent(e);
-  timeline_->setMaximumHeight(std::max(timeline_->minimumSizeHint().height(), static_cast<int>(0.4 * height())));
+  timeline_->setMaximumHeight(static_cast<int>(0.4 * height()));
   const int views_h = std::max(1, height() - tabs_->height() - (explanation_->isVisible() ? explanation_->height() : 0) -
                                       (timeline_->isVisible() ? timeline_->height() : 0));
-  views_->setDirection(width() >= 2 * views_h ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+  views_->setDirection(5 * width() >= 6 * views_h ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
 }
 
 }  // namespace kneering::widgets

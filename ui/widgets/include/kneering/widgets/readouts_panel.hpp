@@ -26,7 +26,11 @@ class ReadoutsPanel : public QWidget {
   // "f_n_free", "f_n_ring", ..., "iterations", "residual"), for tests.
   QString text(const QString& key) const;
 
+ protected:
+  void changeEvent(QEvent* e) override;  // font: the value columns' widths follow
+
  private:
+  void fit_width(const QString& key, QLabel* value);
   QLabel* add(QGridLayout* grid, int row, const QString& key, const QString& label, const QString& tip, int col = 1);
   void mark_failed(bool failed);
   QMap<QString, QLabel*> values_;

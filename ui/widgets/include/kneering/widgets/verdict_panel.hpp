@@ -40,6 +40,10 @@ class VerdictPanel : public QWidget {
  signals:
   void verdict_shown();
 
+ protected:
+  // A row's value grows to the height its wrapped text needs at its width.
+  bool eventFilter(QObject* watched, QEvent* e) override;
+
  private:
   void start();
   void show_verdict(std::shared_ptr<const state::VerdictData> v, const state::DesignState& s);
