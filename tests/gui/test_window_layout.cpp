@@ -15,6 +15,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QProcess>
+#include <QSignalSpy>
 #include <QSlider>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -212,13 +213,19 @@ TEST_F(WindowTest, ALongSolveShowsThatItRunsAndCancelBringsTheLastDesignBack) {
   EXPECT_TRUE(label->text().startsWith(QString::fromUtf8("solving…"))) << label->text().toStdString();
   EXPECT_TRUE(cancel->isVisible());
   EXPECT_TRUE(window->readouts()->graphicsEffect()) << "the readouts are dimmed";
+  QSignalSpy shown_after(window.get(), &widgets::MainWindow::result_shown);
   cancel->click();
   EXPECT_FALSE(label->isVisible());
   EXPECT_FALSE(window->readouts()->graphicsEffect());
   EXPECT_EQ(window->state().solver.nodes, before.solver.nodes) << "the last solved design is back";
   EXPECT_EQ(window->state().theta_deg, before.theta_deg);
-  ASSERT_TRUE(window->wait_until_idle(kSettleMs));
-  EXPECT_TRUE(window->last_result()->state.solver.nodes == before.solver.nodes) << "the slow result was dropped";
+  // The slow solve finishes in the worker (no stop hook) and is dropped; the
+  // next result shown is the design brought back. (Not wait_until_idle: the
+  // plots' sweep and the verdict of the slow options take minutes.)
+  ASSERT_EQ(shown_after.count(), 0);
+  ASSERT_TRUE(wait_for([&] { return shown_after.count() > 0; }, kSettleMs)) << "no result after Cancel";
+  EXPECT_EQ(window->last_result()->state.theta_deg, before.theta_deg);
+  EXPECT_EQ(window->last_result()->state.solver.nodes, before.solver.nodes) << "the slow result was dropped";
 }
 
 // Qt's own options pass through (-style, -stylesheet, -platformtheme, -reverse);

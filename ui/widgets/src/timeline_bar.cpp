@@ -134,6 +134,11 @@ void TimelineBar::track_changed(const state::SweepData* sweep) {
                                         .arg(tr.name).arg(tr.t.size()).arg(tr.dt())
                                   : this->tr("The built-in flexion cycle at 45 °/s"));
   close_->setVisible(tr.is_motion);
+  // With a motion's plots the bar takes its share of the centre (ViewArea:
+  // 2 of 5, at most 40 %); the cycle's two rows do not grow.
+  setSizePolicy(QSizePolicy::Preferred, tr.is_motion ? QSizePolicy::Expanding : QSizePolicy::Maximum);
+  const int cap = parentWidget() ? static_cast<int>(0.4 * parentWidget()->height()) : QWIDGETSIZE_MAX;
+  setMaximumHeight(tr.is_motion ? std::max(cap, 1) : QWIDGETSIZE_MAX);
   {
     const QSignalBlocker b(slider_);
     slider_->setRange(0, static_cast<int>(std::lround(tr.duration() * kSliderPerSecond)));

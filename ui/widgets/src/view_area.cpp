@@ -35,8 +35,8 @@ ViewArea::ViewArea(QWidget* ring, QWidget* knee, QWidget* timeline, QWidget* par
   col->setSpacing(0);
   col->addWidget(tabs_);
   col->addWidget(explanation_);
-  col->addLayout(views, 1);
-  col->addWidget(timeline_);
+  col->addLayout(views, 3);
+  col->addWidget(timeline_, 2);  // grows only with a motion's plots (TimelineBar's size policy)
   timeline_->hide();
   knee_->hide();
   connect(tabs_, &QTabBar::currentChanged, this, [this](int i) { set_mode(static_cast<Mode>(i)); });
@@ -53,14 +53,20 @@ void ViewArea::set_mode(Mode m) {
   emit mode_changed(m);
 }
 
-void ViewArea::set_timeline_visible(bool on) { timeline_->setVisible(on); }
+void ViewArea::set_timeline_visible(bool on) {
+  timeline_->setVisible(on);
+  // Only a motion's plots take a share of the height; the cycle's rows do not grow.
+  const bool plots = timeline_->sizePolicy().verticalPolicy() == QSizePolicy::Expanding;
+  static_cast<QBoxLayout*>(layout())->setStretchFactor(timeline_, plots ? 2 : 0);
+}
 
 // The timeline (with a motion's plots) takes at most 40 % of the height, so
 // that the views keep the rest; both views side by side unless each would be
 // narrower than 0.6 of its height (then one above the other).
 void ViewArea::resizeEvent(QResizeEvent* e) {
   QWidget::resizeEvent(e);
-  timeline_->setMaximumHeight(static_cast<int>(0.4 * height()));
+  if (timeline_->sizePolicy().verticalPolicy() == QSizePolicy::Expanding)  // a motion's plots
+    timeline_->setMaximumHeight(static_cast<int>(0.4 * height()));
   const int views_h = std::max(1, height() - tabs_->height() - (explanation_->isVisible() ? explanation_->height() : 0) -
                                       (timeline_->isVisible() ? timeline_->height() : 0));
   views_->setDirection(5 * width() >= 6 * views_h ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
