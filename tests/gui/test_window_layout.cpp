@@ -51,7 +51,7 @@ QString write_motion(const QTemporaryDir& dir) {
 std::string clipped_texts(const std::vector<state::LabelBox>& boxes) {
   std::string out;
   for (const auto& b : boxes)
-    if (b.clipped)
+    if (b.clipped && b.layer == state::LabelLayer::Widget)  // the knee and scene layers: ui/scene's placement tests
       out += "  '" + b.text + "' at " + std::to_string(int(b.x)) + "," + std::to_string(int(b.y)) + " " +
              std::to_string(int(b.w)) + "x" + std::to_string(int(b.h)) + "\n";
   return out;
