@@ -10,6 +10,7 @@
 
 #include "kneering/widgets/plots_view.hpp"
 #include "kneering/widgets/ring_view.hpp"
+#include "kneering/widgets/theme.hpp"
 #include "window_fixture.hpp"
 
 using namespace kneering;
@@ -107,7 +108,7 @@ TEST_F(WindowTest, TheViewShowsItsTooltipWhenThePointerRests) {
   QTest::mouseMove(view->glWindow(), QPoint(20, 20));
   for (int i = 0; i < 300 && !QToolTip::isVisible(); ++i) QTest::qWait(10);
   EXPECT_TRUE(QToolTip::isVisible());
-  EXPECT_EQ(QToolTip::text(), view->toolTip());
+  EXPECT_EQ(QToolTip::text(), widgets::compact_tooltip(view->toolTip()));  // in lines of at most 60 characters
 }
 
 // The plots' dash-dot marker stands at the shown theta, and moves with it.
