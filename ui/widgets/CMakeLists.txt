@@ -24,6 +24,9 @@ set(KNEERING_WIDGETS_HEADERS
   include/kneering/widgets/field_editors.hpp
   include/kneering/widgets/sign_off_panel.hpp
   include/kneering/widgets/population_panel.hpp
+  include/kneering/widgets/widget_label_boxes.hpp
+  include/kneering/widgets/theme.hpp
+  include/kneering/widgets/glossary.hpp
 )
 add_library(kneering_widgets STATIC
   ${KNEERING_WIDGETS_HEADERS}
@@ -55,6 +58,10 @@ add_library(kneering_widgets STATIC
   src/sign_off_panel.cpp
   src/population_panel.cpp
   src/main_window_sign_off.cpp
+  src/widget_label_boxes.cpp
+  src/theme.cpp
+  src/glossary.cpp
+  src/main_window_look.cpp
 )
 add_library(kneering::widgets ALIAS kneering_widgets)
 target_include_directories(kneering_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -13,16 +13,20 @@
 #include <QSlider>
 #include <QDoubleSpinBox>
 #include <QStatusBar>
+#include <QTimer>
 #include <algorithm>
 #include <cmath>
 
 #include "kneering/common/errors.hpp"
 #include "kneering/motion/motion_file.hpp"
+#include "kneering/state/number_format.hpp"
 #include "kneering/widgets/animation_export.hpp"
 #include "kneering/widgets/controls_panel.hpp"
 #include "kneering/widgets/knee_view_widget.hpp"
 #include "kneering/widgets/main_window.hpp"
 #include "kneering/widgets/playback.hpp"
+#include "kneering/widgets/plots_view.hpp"
+#include "kneering/widgets/readouts_panel.hpp"
 #include "kneering/widgets/ring_view.hpp"
 #include "kneering/widgets/timeline_bar.hpp"
 #include "kneering/widgets/view_area.hpp"
@@ -217,13 +221,14 @@ void MainWindow::update_knee_view() {
                  .arg(mm(k.s_roll))
                  .arg(mm(k.s_slide));
   }
+  // M_t and X_e as the readouts show them (same digits, same units).
   area_->explanation()->setText(
-      tr("<b>θ = %1°</b> — %2; the ring twists (M_t = %3 N·mm) and its calf foot slides X_e = %4 mm "
+      tr("<b>θ = %1°</b> — %2; the ring twists (M_t = %3) and its calf foot slides X_e = %4 "
          "along the flexion axis: the sensor reading.")
-          .arg(r.state.theta_deg, 0, 'f', 1)
+          .arg(QString::fromStdString(state::format_fixed(r.state.theta_deg, 1)))
           .arg(knee)
-          .arg(r.ring.Mt * 1e3, 0, 'f', 1)
-          .arg(r.ring.Xe * 1e3, 0, 'f', 3));
+          .arg(readouts_->text("Mt").toHtmlEscaped())
+          .arg(readouts_->text("Xe").toHtmlEscaped()));
 }
 
 bool MainWindow::knee_view_drawn() const {
@@ -264,12 +269,19 @@ void MainWindow::apply_presentation() {
     }
     area_->set_mode(ViewArea::Mode::Both);
   } else {
+    for (const char* name : {"dock_controls", "dock_readouts"})  // the large font's widths must not grow the window
+      if (auto* d = findChild<QDockWidget*>(name); d && d->widget()) d->widget()->setMinimumWidth(0);
     setFont(font_before_presentation_);
     restoreState(docks_before_presentation_);
     area_->explanation()->hide();
     area_->set_timeline_visible(motion_loaded());
     area_->set_mode(ViewArea::Mode::Ring);
   }
+  // Chart fonts scale with the rest (ui/scene ChartStyle::font_scale).
+  plots_->set_font_scale(on ? kPresentationFontFactor : 1.0);
+  timeline_->plots()->set_font_scale(on ? kPresentationFontFactor : 1.0);
+  fit_docks_to_fonts();  // the readouts never cut on the right
+  QTimer::singleShot(0, this, &MainWindow::fit_docks_to_fonts);  // once the new font's layouts are computed
   show_scene();
 }
 

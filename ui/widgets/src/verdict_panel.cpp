@@ -2,9 +2,12 @@
 
 #include <QGridLayout>
 #include <QLabel>
+#include <QEvent>
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include "kneering/state/number_format.hpp"
+#include "kneering/widgets/glossary.hpp"
 #include "kneering/widgets/review_runner.hpp"
 
 namespace kneering::widgets {
@@ -59,6 +62,7 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent), runner_(new Revie
     r.value = new QLabel(QStringLiteral("–"));
     r.value->setWordWrap(true);
     r.value->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    r.value->installEventFilter(this);
     r.band = new QLabel(QStringLiteral("–"));
     r.band->setAlignment(Qt::AlignCenter);
     r.band->setMinimumWidth(r.band->fontMetrics().horizontalAdvance(QStringLiteral("marginal")) + 16);
@@ -106,6 +110,18 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent), runner_(new Revie
 
 VerdictPanel::~VerdictPanel() = default;
 
+// QGridLayout gives a wrapped label its minimum height, not its height for
+// the width it got: the row is cut (presentation fonts). Ask for that height.
+bool VerdictPanel::eventFilter(QObject* watched, QEvent* e) {
+  if (e->type() == QEvent::Resize || e->type() == QEvent::FontChange) {
+    if (auto* l = qobject_cast<QLabel*>(watched); l && l->wordWrap()) {
+      const int need = l->heightForWidth(l->width());
+      if (need > 0 && need != l->minimumHeight()) l->setMinimumHeight(need);
+    }
+  }
+  return QWidget::eventFilter(watched, e);
+}
+
 VerdictPanel::Row& VerdictPanel::row(const QString& key) {
   for (auto& [k, r] : rows_)
     if (k == key) return r;
@@ -152,8 +168,10 @@ void VerdictPanel::show_verdict(std::shared_ptr<const state::VerdictData> v, con
   overall_->setStyleSheet(band_style(v->overall));
   for (auto& [key, r] : rows_) {
     const state::VerdictRow* vr = v->row(key.toStdString());
-    const QString tip = vr ? QString::fromStdString(vr->how) : QString();
-    r.value->setText(vr ? QString::fromStdString(vr->value) : QStringLiteral("–"));
+    QString tip = vr ? QString::fromStdString(vr->how) : QString();
+    if (key == "strength" && vr) tip += "\n" + glossary_line("theta_max_safe");
+    // Wraps between expressions, never inside "n_y = 2.3".
+    r.value->setText(vr ? QString::fromStdString(state::keep_expressions_together(vr->value)) : QStringLiteral("–"));
     r.band->setText(vr ? band_label(vr->band) : QStringLiteral("–"));
     r.band->setStyleSheet(band_style(vr ? vr->band : state::Band::Info) +
                           QStringLiteral(" border-radius: 3px; padding: 2px;"));
@@ -181,7 +199,7 @@ void VerdictPanel::show_error(const QString& message) {
 
 QString VerdictPanel::value_text(const QString& key) const {
   for (const auto& [k, r] : rows_)
-    if (k == key) return r.value->text();
+    if (k == key) return QString(r.value->text()).replace(QChar(0x00A0), ' ');
   return {};
 }
 QString VerdictPanel::band_text(const QString& key) const {
