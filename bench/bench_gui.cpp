@@ -11,10 +11,10 @@
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
-#include <random>
-#include <vector>
 #include <memory>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "kneering/widgets/controls_panel.hpp"
 #include "kneering/widgets/main_window.hpp"
@@ -33,8 +33,9 @@ bool wait_for_frame(kneering::widgets::VtkGlWidget* view, long before) {
   clock.start();
   while (!(g_window->idle() && view->framesRendered() > before)) {
     if (clock.elapsed() > 10000) {
-      std::fprintf(stderr, "bench_gui: frames %ld (before %ld), idle %d, visible %d, result %d\n", view->framesRendered(),
-                   before, g_window->idle() ? 1 : 0, view->isVisible() ? 1 : 0, g_window->last_result() ? 1 : 0);
+      std::fprintf(stderr, "bench_gui: frames %ld (before %ld), idle %d, visible %d, result %d\n",
+                   view->framesRendered(), before, g_window->idle() ? 1 : 0, view->isVisible() ? 1 : 0,
+                   g_window->last_result() ? 1 : 0);
       return false;
     }
     QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
@@ -137,8 +138,10 @@ void BM_EventLoopGap(benchmark::State& st) {
     QTimer beat;
     beat.setInterval(10);
     QObject::connect(&beat, &QTimer::timeout, [&] {
-      if (beat_clock.isValid()) gaps.push_back(beat_clock.restart());
-      else beat_clock.start();
+      if (beat_clock.isValid())
+        gaps.push_back(beat_clock.restart());
+      else
+        beat_clock.start();
     });
     beat.start();
     run.start();
@@ -170,7 +173,8 @@ void BM_EventLoopGap(benchmark::State& st) {
           s.view.camera = cameras[rng() % cameras.size()];
           g_window->set_state(s);
           break;
-        default: wait(static_cast<int>(rng() % 150));
+        default:
+          wait(static_cast<int>(rng() % 150));
       }
       wait(static_cast<int>(rng() % 40));
     }

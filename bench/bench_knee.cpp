@@ -2,9 +2,9 @@
 // mean ratio by adaptive quadrature, and a 25-angle sweep as `knee` prints it.
 #include <benchmark/benchmark.h>
 
+#include "kneering/common/units.hpp"
 #include "kneering/knee/knee_dynamics.hpp"
 #include "kneering/knee/knee_kinematics.hpp"
-#include "kneering/common/units.hpp"
 
 namespace {
 

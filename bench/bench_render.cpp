@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <string>
 
+#include "kneering/common/units.hpp"
 #include "kneering/ring/ring.hpp"
 #include "kneering/scene/scene.hpp"
-#include "kneering/common/units.hpp"
 
 namespace {
 
@@ -52,9 +52,7 @@ void BM_RenderSceneBio1600x1000(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderSceneBio1600x1000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
-void BM_FigureSet(benchmark::State& state) {
-  run(state, "figures --out " + out_dir() + "/figures");
-}
+void BM_FigureSet(benchmark::State& state) { run(state, "figures --out " + out_dir() + "/figures"); }
 BENCHMARK(BM_FigureSet)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // The default animation (121 frames, 0 -> 120 -> 0 deg, --view both,
@@ -66,8 +64,8 @@ void BM_AnimateOverRender(benchmark::State& state) {
   const std::string dir = out_dir();
   const std::string render = std::string(KNEERING_CLI) + " render --view both --size 1280x720 --theta-deg 0 --out " +
                              dir + "/frame.png 2>/dev/null";
-  const std::string animate = std::string(KNEERING_CLI) + " animate --out " + dir +
-                              (video ? "/cycle.ogv" : "/cycle") + " 2>/dev/null";
+  const std::string animate =
+      std::string(KNEERING_CLI) + " animate --out " + dir + (video ? "/cycle.ogv" : "/cycle") + " 2>/dev/null";
   auto wall = [](const std::string& cmd) {
     const auto t0 = std::chrono::steady_clock::now();
     const int rc = std::system(cmd.c_str());

@@ -38,7 +38,12 @@ void BM_RingWarmSolve(benchmark::State& state) {
   }
   state.counters["iterations"] = model.solve(deg_to_rad(46), &warm).summary.iterations;
 }
-BENCHMARK(BM_RingWarmSolve)->ArgNames({"example", "fd"})->Args({1, 0})->Args({2, 0})->Args({1, 1})->Args({2, 1})
+BENCHMARK(BM_RingWarmSolve)
+    ->ArgNames({"example", "fd"})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({1, 1})
+    ->Args({2, 1})
     ->Unit(benchmark::kMillisecond);
 
 void BM_RingColdSolve90(benchmark::State& state) {
@@ -50,7 +55,12 @@ void BM_RingColdSolve90(benchmark::State& state) {
     benchmark::DoNotOptimize(s.Xe);
   }
 }
-BENCHMARK(BM_RingColdSolve90)->ArgNames({"example", "fd"})->Args({1, 0})->Args({2, 0})->Args({1, 1})->Args({2, 1})
+BENCHMARK(BM_RingColdSolve90)
+    ->ArgNames({"example", "fd"})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({1, 1})
+    ->Args({2, 1})
     ->Unit(benchmark::kMillisecond);
 
 void BM_RingSweep0to120(benchmark::State& state) {
@@ -64,7 +74,11 @@ void BM_RingSweep0to120(benchmark::State& state) {
     benchmark::DoNotOptimize(sols.back().Xe);
   }
 }
-BENCHMARK(BM_RingSweep0to120)->ArgNames({"example", "fd"})->Args({1, 0})->Args({2, 0})->Args({1, 1})
+BENCHMARK(BM_RingSweep0to120)
+    ->ArgNames({"example", "fd"})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({1, 1})
     ->Unit(benchmark::kMillisecond);
 
 // The single-shooting peer (single_shooting_peer.hpp) at matched accuracy:
@@ -84,7 +98,8 @@ double reference_xe(const RingDesign& d, double theta) {
 }
 int matched_peer_steps(const RingModel& model, double accuracy) {
   const double R = model.design().R;
-  const double ref60 = reference_xe(model.design(), deg_to_rad(60)), ref120 = reference_xe(model.design(), deg_to_rad(120));
+  const double ref60 = reference_xe(model.design(), deg_to_rad(60)),
+               ref120 = reference_xe(model.design(), deg_to_rad(120));
   for (int steps : {100, 150, 200, 250, 300, 400, 500, 600, 800, 1000, 1400, 2000}) {
     const peer::SingleShootingRing p(model, steps);
     std::vector<double> thetas;
@@ -108,7 +123,8 @@ void BM_PeerSweep0to120(benchmark::State& state) {
   }
   const auto sols = p.sweep(thetas);
   double worst = 0;
-  for (size_t i = 0; i < thetas.size(); i += 30) worst = std::max(worst, std::abs(sols[i].Xe - reference_xe(model.design(), thetas[i])));
+  for (size_t i = 0; i < thetas.size(); i += 30)
+    worst = std::max(worst, std::abs(sols[i].Xe - reference_xe(model.design(), thetas[i])));
   state.counters["rk4_steps"] = steps;
   state.counters["Xe_err_over_R"] = worst / model.design().R;
 }
@@ -121,7 +137,8 @@ void BM_RingSweepAccuracy(benchmark::State& state) {
   std::vector<RingSolution> sols;
   for (auto _ : state) sols = model.sweep(thetas);
   double worst = 0;
-  for (size_t i = 0; i < thetas.size(); i += 30) worst = std::max(worst, std::abs(sols[i].Xe - reference_xe(model.design(), thetas[i])));
+  for (size_t i = 0; i < thetas.size(); i += 30)
+    worst = std::max(worst, std::abs(sols[i].Xe - reference_xe(model.design(), thetas[i])));
   state.counters["Xe_err_over_R"] = worst / model.design().R;
 }
 BENCHMARK(BM_RingSweepAccuracy)->ArgNames({"example"})->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond);

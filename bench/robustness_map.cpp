@@ -41,10 +41,14 @@ struct Outcome {
 
 const char* termination_name(Termination t) {
   switch (t) {
-    case Termination::Converged: return "converged";
-    case Termination::NoConvergence: return "no-convergence";
-    case Termination::Singular: return "singular";
-    default: return "not-solved";
+    case Termination::Converged:
+      return "converged";
+    case Termination::NoConvergence:
+      return "no-convergence";
+    case Termination::Singular:
+      return "singular";
+    default:
+      return "not-solved";
   }
 }
 
@@ -95,10 +99,14 @@ int main(int argc, char** argv) {
   bool check = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--samples" && i + 1 < argc) samples = std::atoi(argv[++i]);
-    else if (a == "--seed" && i + 1 < argc) seed = static_cast<unsigned>(std::atoi(argv[++i]));
-    else if (a == "--csv" && i + 1 < argc) csv = argv[++i];
-    else if (a == "--check") check = true;
+    if (a == "--samples" && i + 1 < argc)
+      samples = std::atoi(argv[++i]);
+    else if (a == "--seed" && i + 1 < argc)
+      seed = static_cast<unsigned>(std::atoi(argv[++i]));
+    else if (a == "--csv" && i + 1 < argc)
+      csv = argv[++i];
+    else if (a == "--check")
+      check = true;
     else {
       std::fprintf(stderr, "usage: robustness_map [--samples N] [--seed S] [--csv FILE] [--check]\n");
       return 2;
@@ -139,15 +147,16 @@ int main(int argc, char** argv) {
       for (char& c : d)
         if (c == ',' || c == '\n') c = ';';
       out << s.material << ',' << s.aspect << ',' << s.h_mm << ',' << s.R_mm << ','
-          << (s.knee_model == KneeModel::Pin ? "pin" : "3") << ',' << s.theta_deg << ',' << o.klass << ',' << d
-          << ',' << o.residual << ',' << o.ms << '\n';
+          << (s.knee_model == KneeModel::Pin ? "pin" : "3") << ',' << s.theta_deg << ',' << o.klass << ',' << d << ','
+          << o.residual << ',' << o.ms << '\n';
     }
   }
   const auto pct = [&](int n) { return 100.0 * n / samples; };
-  std::printf("samples %d (seed %u): cold %.1f %%, with fallback %.1f %%, failed (reported) %.1f %%, "
-              "refused %.1f %%, silent %d\n",
-              samples, seed, pct(count["cold"]), pct(count["cold"] + count["fallback"]), pct(count["failed"]),
-              pct(count["refused"]), count["silent"]);
+  std::printf(
+      "samples %d (seed %u): cold %.1f %%, with fallback %.1f %%, failed (reported) %.1f %%, "
+      "refused %.1f %%, silent %d\n",
+      samples, seed, pct(count["cold"]), pct(count["cold"] + count["fallback"]), pct(count["failed"]),
+      pct(count["refused"]), count["silent"]);
   std::printf("mean %.1f ms, worst %.1f ms per sample\n", total_ms / samples, worst_ms);
   for (const auto& [k, n] : failed_by) std::printf("  %s: %d\n", k.c_str(), n);
   return check && count["silent"] > 0 ? 1 : 0;

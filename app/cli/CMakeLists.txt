@@ -5,60 +5,69 @@
 #  - kneering-cli-draw: every command plus the headless renderer. libOSMesa is
 #    linked FIRST so that the plain gl* entry points VTK calls resolve to
 #    OSMesa, and the executable exports the GLX/GLEW overrides of
-#    osmesa_routing.cpp (../shared/PLATFORM.md). Never link it into the Qt
+#    draw/osmesa_routing.cpp (../shared/PLATFORM.md). Never link it into the Qt
 #    program.
 
+# Sources by subject: common/ (options, output, routing), compute/ (the commands that
+# compute), explore/ (the design space, shards, Slurm), draw/ (headless images, video),
+# report/ (the PDF and the geometry export).
 # Commands that never draw: compiled once, used by both executables.
 set(CLI_LIGHT_SOURCES
-  cli_common.cpp
-  output_files.cpp
-  draw_routing.cpp
-  cmd_knee.cpp
-  cmd_dynamics.cpp
-  cmd_ring.cpp
-  cmd_study.cpp
-  cmd_sensor.cpp
-  cmd_rod.cpp
-  assess_table.cpp
-  explore_table.cpp
-  explore_maps.cpp
-  explore_shard.cpp
-  explore_merge.cpp
-  explore_slurm.cpp
-  sign_off_table.cpp
-  cmd_assess.cpp
-  cli_run.cpp
-  cmd_fea.cpp
+  common/cli_common.cpp
+  common/output_files.cpp
+  common/draw_routing.cpp
+  compute/cmd_knee.cpp
+  compute/cmd_dynamics.cpp
+  compute/cmd_ring.cpp
+  compute/cmd_study.cpp
+  compute/cmd_sensor.cpp
+  compute/cmd_rod.cpp
+  compute/assess_table.cpp
+  explore/explore_table.cpp
+  explore/explore_maps.cpp
+  explore/explore_shard.cpp
+  explore/explore_merge.cpp
+  explore/explore_slurm.cpp
+  compute/sign_off_table.cpp
+  compute/cmd_assess.cpp
+  common/cli_run.cpp
+  compute/cmd_fea.cpp
 )
 # Compiled into each executable with KNEERING_CLI_DRAW = 0 or 1.
 set(CLI_DUAL_SOURCES
   main.cpp
-  cmd_explore.cpp
-  cmd_merge.cpp
-  cmd_gait.cpp
+  explore/cmd_explore.cpp
+  explore/cmd_merge.cpp
+  compute/cmd_gait.cpp
 )
 # Drawing: only in kneering-cli-draw.
 set(CLI_DRAW_SOURCES
-  cmd_render.cpp
-  cmd_figures.cpp
-  headless_render.cpp
-  view_render.cpp
-  cmd_animate.cpp
-  frame_sink.cpp
-  gait_draw.cpp
-  osmesa_context.cpp
-  osmesa_routing.cpp
-  cmd_report.cpp
-  report_pdf.cpp
-  report_figures.cpp
-  report_pages.cpp
-  report_session.cpp
-  cmd_export.cpp
-  ring_surface.cpp
+  draw/cmd_render.cpp
+  draw/cmd_figures.cpp
+  draw/headless_render.cpp
+  draw/view_render.cpp
+  draw/cmd_animate.cpp
+  draw/frame_sink.cpp
+  draw/gait_draw.cpp
+  draw/osmesa_context.cpp
+  draw/osmesa_routing.cpp
+  report/cmd_report.cpp
+  report/report_pdf.cpp
+  report/report_figures.cpp
+  report/report_pages.cpp
+  report/report_session.cpp
+  report/cmd_export.cpp
+  report/ring_surface.cpp
 )
 
 add_library(kneering_cli_light STATIC ${CLI_LIGHT_SOURCES})
-target_include_directories(kneering_cli_light PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(kneering_cli_light PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/common
+  ${CMAKE_CURRENT_SOURCE_DIR}/compute
+  ${CMAKE_CURRENT_SOURCE_DIR}/draw
+  ${CMAKE_CURRENT_SOURCE_DIR}/explore
+  ${CMAKE_CURRENT_SOURCE_DIR}/report
+)
 target_link_libraries(kneering_cli_light PUBLIC kneering::core CLI11::CLI11 nlohmann_json::nlohmann_json)
 kneering_warnings(kneering_cli_light)
 
@@ -69,7 +78,7 @@ kneering_warnings(kneering-cli)
 
 add_executable(kneering-cli-draw ${CLI_DUAL_SOURCES} ${CLI_DRAW_SOURCES})
 target_compile_definitions(kneering-cli-draw PRIVATE KNEERING_VERSION="${PROJECT_VERSION}" KNEERING_CLI_DRAW=1)
-# libpng: animate writes its frames at zlib's fastest level (frame_sink.cpp).
+# libpng: animate writes its frames at zlib's fastest level (draw/frame_sink.cpp).
 find_package(PNG REQUIRED)
 target_link_libraries(kneering-cli-draw PRIVATE ${OSMESA_LIBRARY} kneering_cli_light kneering::scene PNG::PNG)
 # report: cairo writes the PDF (as the vector figures), the GUI session of the design (kneering::state).
@@ -83,7 +92,7 @@ add_dependencies(kneering-cli kneering-cli-draw)
 
 # The Python module (python/) runs the command line in-process: the commands
 # that never draw and the dual ones as kneering-cli has them, without main()
-# (cli_run.hpp), position-independent for the shared module.
+# (common/cli_run.hpp), position-independent for the shared module.
 if(KNEERING_BUILD_PYTHON)
   set(CLI_INPROCESS_SOURCES ${CLI_DUAL_SOURCES})
   add_library(kneering_cli_inprocess STATIC ${CLI_INPROCESS_SOURCES})
@@ -94,7 +103,7 @@ if(KNEERING_BUILD_PYTHON)
   kneering_warnings(kneering_cli_inprocess)
 endif()
 
-# Installed: the command in bin/, the drawing executable where draw_routing.cpp
+# Installed: the command in bin/, the drawing executable where common/draw_routing.cpp
 # looks for it (../libexec/kneering/ relative to bin/).
 install(TARGETS kneering-cli RUNTIME DESTINATION bin)
 install(TARGETS kneering-cli-draw RUNTIME DESTINATION libexec/kneering)

@@ -66,8 +66,10 @@ void read_design(const QCommandLineParser& p, GuiOptions& o) {
   if (p.isSet("session")) {
     QString error;
     auto loaded = widgets::read_session(p.value("session"), &error);
-    if (loaded) s = *loaded;
-    else o.session_error = "--session: " + error;  // scripted: refused below; interactive: a dialog
+    if (loaded)
+      s = *loaded;
+    else
+      o.session_error = "--session: " + error;  // scripted: refused below; interactive: a dialog
     o.state_given = true;
   }
   auto given = [&](const char* name) {
@@ -138,10 +140,14 @@ void read_scripted(const QCommandLineParser& p, GuiOptions& o) {
 }  // namespace
 
 QStringList without_qt_options(const QStringList& arguments) {
-  static const QStringList with_value{"platform",     "platformpluginpath", "platformtheme", "plugin",
-                                      "qwindowgeometry", "qwindowicon",     "qwindowtitle",  "style",
-                                      "stylesheet",   "display",            "geometry",      "name",
-                                      "title",        "visual",             "qmljsdebugger"};
+  static const QStringList with_value{"platform",        "platformpluginpath",
+                                      "platformtheme",   "plugin",
+                                      "qwindowgeometry", "qwindowicon",
+                                      "qwindowtitle",    "style",
+                                      "stylesheet",      "display",
+                                      "geometry",        "name",
+                                      "title",           "visual",
+                                      "qmljsdebugger"};
   static const QStringList flags{"reverse", "widgetcount", "nograb", "dograb", "sync", "testability"};
   QStringList out;
   for (qsizetype i = 0; i < arguments.size(); ++i) {

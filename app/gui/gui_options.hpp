@@ -10,20 +10,20 @@
 namespace kneering::gui {
 
 struct GuiOptions {
-  state::DesignState state;   // the design to start with
-  bool state_given = false;   // a design option or --session was given: do not restore the last session
-  QString session_error;      // --session could not be read (interactive runs only; state keeps the defaults)
-  QString screenshot;         // --screenshot FILE.png: render, save the whole window, exit
-  QString label_boxes;        // --label-boxes FILE.json (with --screenshot): every text drawn
-  QSize size{1280, 800};      // --size WxH window size
-  int benchmark_drag = 0;     // --benchmark-drag N: N drag frames, print frames/s
-  bool use_settings = true;   // --no-settings
-  bool design_space = false;  // --design-space: the map's tab in front
-  QString view;               // --view ring|knee|both: the centre's tab (playback helper)
-  bool presentation = false;  // --presentation
-  QString motion;             // --motion FILE: opened at start
+  state::DesignState state;      // the design to start with
+  bool state_given = false;      // a design option or --session was given: do not restore the last session
+  QString session_error;         // --session could not be read (interactive runs only; state keeps the defaults)
+  QString screenshot;            // --screenshot FILE.png: render, save the whole window, exit
+  QString label_boxes;           // --label-boxes FILE.json (with --screenshot): every text drawn
+  QSize size{1280, 800};         // --size WxH window size
+  int benchmark_drag = 0;        // --benchmark-drag N: N drag frames, print frames/s
+  bool use_settings = true;      // --no-settings
+  bool design_space = false;     // --design-space: the map's tab in front
+  QString view;                  // --view ring|knee|both: the centre's tab (playback helper)
+  bool presentation = false;     // --presentation
+  QString motion;                // --motion FILE: opened at start
   std::optional<double> time_s;  // --time-s T: the motion (or cycle) at t = T
-  int timeout_ms = 60000;     // --timeout-s for --screenshot / --benchmark-drag
+  int timeout_ms = 60000;        // --timeout-s for --screenshot / --benchmark-drag
 };
 
 // Qt's own options (-style Fusion, -platformtheme NAME, -stylesheet FILE,

@@ -20,7 +20,8 @@ std::string cli_path() {
   std::error_code ec;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) return "kneering-cli";
-  for (const auto& candidate : {self.parent_path() / ".." / "cli" / "kneering-cli", self.parent_path() / "kneering-cli"})
+  for (const auto& candidate :
+       {self.parent_path() / ".." / "cli" / "kneering-cli", self.parent_path() / "kneering-cli"})
     if (std::filesystem::exists(candidate, ec)) return candidate.lexically_normal().string();
   return "kneering-cli";
 }
@@ -37,7 +38,8 @@ int exec_headless(int argc, char** argv) {
   bool model3 = false, knee_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if ((a == "--knee-model" && i + 1 < argc && std::strcmp(argv[i + 1], "3") == 0) || a == "--knee-model=3") model3 = true;
+    if ((a == "--knee-model" && i + 1 < argc && std::strcmp(argv[i + 1], "3") == 0) || a == "--knee-model=3")
+      model3 = true;
     if (a == "--knee" || a.rfind("--knee=", 0) == 0) knee_given = true;
   }
   // As in the window: the ring couples to the bio-joint when Model 3 is drawn.
@@ -45,9 +47,12 @@ int exec_headless(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--headless") continue;
-    if (a == "--screenshot") args.emplace_back("--out");
-    else if (a.rfind("--screenshot=", 0) == 0) args.push_back("--out=" + a.substr(13));
-    else args.push_back(a);
+    if (a == "--screenshot")
+      args.emplace_back("--out");
+    else if (a.rfind("--screenshot=", 0) == 0)
+      args.push_back("--out=" + a.substr(13));
+    else
+      args.push_back(a);
   }
   std::vector<char*> cargs;
   for (auto& a : args) cargs.push_back(a.data());

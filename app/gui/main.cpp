@@ -62,9 +62,9 @@ int main(int argc, char** argv) {
   if (o.design_space) w.show_design_space();
   if (o.presentation) w.set_presentation(true);
   if (!o.view.isEmpty())
-    w.view_area()->set_mode(o.view == "knee" ? kneering::widgets::ViewArea::Mode::Knee
-                                             : o.view == "both" ? kneering::widgets::ViewArea::Mode::Both
-                                                                : kneering::widgets::ViewArea::Mode::Ring);
+    w.view_area()->set_mode(o.view == "knee"   ? kneering::widgets::ViewArea::Mode::Knee
+                            : o.view == "both" ? kneering::widgets::ViewArea::Mode::Both
+                                               : kneering::widgets::ViewArea::Mode::Ring);
   if (!o.motion.isEmpty()) {
     QString error;
     if (!w.open_motion(o.motion, &error)) return std::fprintf(stderr, "kneering: --motion: %s\n", qPrintable(error)), 2;

@@ -9,8 +9,8 @@ namespace kneering::gui {
 double process_uptime_s();
 
 // Waits for the solve, the sweep and the first frame, saves the whole window
-// to o.screenshot (and its texts to o.label_boxes when given). Exit code: 0, 1 (timeout, I/O), 3 (the solve did not converge;
-// the image is still written, showing the failure).
+// to o.screenshot (and its texts to o.label_boxes when given). Exit code: 0, 1 (timeout, I/O), 3 (the solve did not
+// converge; the image is still written, showing the failure).
 int take_screenshot(widgets::MainWindow& w, const GuiOptions& o);
 
 // Drags theta over o.benchmark_drag frames, each one solved and rendered, and

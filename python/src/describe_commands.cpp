@@ -45,11 +45,10 @@ void bind_describe_commands(py::module_& m) {
       [] {
         CLI::App app{"kneering-cli", "kneering-cli"};
         // The computing commands, registered as kneering-cli registers them.
-        const cli::Command commands[] = {cli::register_knee(app),   cli::register_dynamics(app),
-                                         cli::register_ring(app),   cli::register_study(app),
-                                         cli::register_sensor(app), cli::register_assess(app),
-                                         cli::register_explore(app), cli::register_gait(app),
-                                         cli::register_rod(app)};
+        const cli::Command commands[] = {
+            cli::register_knee(app),    cli::register_dynamics(app), cli::register_ring(app),
+            cli::register_study(app),   cli::register_sensor(app),   cli::register_assess(app),
+            cli::register_explore(app), cli::register_gait(app),     cli::register_rod(app)};
         py::dict out;
         for (const cli::Command& c : commands) out[py::str(c.app->get_name())] = describe_command(*c.app);
         return out;

@@ -194,9 +194,11 @@ void bind_ring_objects(py::module_& m) {
            }),
            py::arg("path"), py::arg("coordinate") = py::none(), py::arg("flexion_sign") = py::none(),
            py::arg("out_of_range") = "clamp", "Reads a motion file once (.mot/.sto/.csv, as gait --motion).")
-      .def_property_readonly("t_s", [](const MotionHandle& h) { return py::array_t<double>(h.motion.t.size(), h.motion.t.data()); })
-      .def_property_readonly("theta_rad",
-                             [](const MotionHandle& h) { return py::array_t<double>(h.motion.theta.size(), h.motion.theta.data()); })
+      .def_property_readonly(
+          "t_s", [](const MotionHandle& h) { return py::array_t<double>(h.motion.t.size(), h.motion.t.data()); })
+      .def_property_readonly(
+          "theta_rad",
+          [](const MotionHandle& h) { return py::array_t<double>(h.motion.theta.size(), h.motion.theta.data()); })
       .def_property_readonly("dt_s", [](const MotionHandle& h) { return h.motion.dt; })
       .def_property_readonly("coordinate", [](const MotionHandle& h) { return h.motion.coordinate; })
       .def_property_readonly("warnings", [](const MotionHandle& h) { return h.motion.warnings; })

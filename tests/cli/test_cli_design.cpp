@@ -126,8 +126,9 @@ TEST(CliAssess, BadInput) {
   expect_bad_input("assess --ultimate-mpa 500", {"--ultimate-mpa = 500 MPa", "give those too"});
   expect_bad_input("assess --material custom --youngs-gpa 100 --poisson 0.3 --density-kg-m3 5000",
                    {"--material custom needs --yield-mpa"});
-  const auto custom = run_cli("assess --theta-deg 0:60:30 --material custom --youngs-gpa 193 --poisson 0.25 "
-                              "--density-kg-m3 7850 --yield-mpa 965 --ultimate-mpa 1275 --endurance-mpa 637");
+  const auto custom = run_cli(
+      "assess --theta-deg 0:60:30 --material custom --youngs-gpa 193 --poisson 0.25 "
+      "--density-kg-m3 7850 --yield-mpa 965 --ultimate-mpa 1275 --endurance-mpa 637");
   ASSERT_EQ(custom.exit_code, 0) << custom.err;
   const auto steel = run_cli("assess --theta-deg 0:60:30");
   EXPECT_EQ(summary_of(custom.out).at("yield_safety_factor"), summary_of(steel.out).at("yield_safety_factor"));
@@ -152,8 +153,8 @@ TEST(CliExplore, RowsEqualAssessAndTheParetoFront) {
   for (size_t i = 1; i < lines.size(); ++i) rows.push_back(cells(lines[i]));
   for (const auto& row : {rows[0], rows[7]}) {
     ASSERT_EQ(row[col.at("status")], "ok");
-    const auto a = run_cli("assess --theta-deg 0:120:30 --material " + row[0] + " --aspect " + row[1] +
-                           " --h-mm " + row[2]);
+    const auto a =
+        run_cli("assess --theta-deg 0:120:30 --material " + row[0] + " --aspect " + row[1] + " --h-mm " + row[2]);
     ASSERT_EQ(a.exit_code, 0) << a.err;
     const auto s = summary_of(a.out);
     int compared = 0;
@@ -173,10 +174,12 @@ TEST(CliExplore, RowsEqualAssessAndTheParetoFront) {
   for (size_t i = 0; i < rows.size(); ++i) {
     const bool pass = rows[i][col.at("verdict")] == "pass";
     bool dominated = false;
-    const double ai = std::stod(rows[i][col.at("max_delta_tau_a_Nm")]), bi = std::stod(rows[i][col.at("angle_resolution_30_deg")]);
+    const double ai = std::stod(rows[i][col.at("max_delta_tau_a_Nm")]),
+                 bi = std::stod(rows[i][col.at("angle_resolution_30_deg")]);
     for (size_t j = 0; j < rows.size(); ++j) {
       if (j == i || rows[j][col.at("verdict")] != "pass") continue;
-      const double aj = std::stod(rows[j][col.at("max_delta_tau_a_Nm")]), bj = std::stod(rows[j][col.at("angle_resolution_30_deg")]);
+      const double aj = std::stod(rows[j][col.at("max_delta_tau_a_Nm")]),
+                   bj = std::stod(rows[j][col.at("angle_resolution_30_deg")]);
       dominated |= aj <= ai && bj <= bi && (aj < ai || bj < bi);
     }
     EXPECT_EQ(rows[i][col.at("pareto_front")], pass && !dominated ? "true" : "false") << "row " << i;
@@ -196,7 +199,8 @@ TEST(CliExplore, AFailingDesignIsARowAndBadInput) {
   EXPECT_EQ(cells(lines[1])[5], "ok");
   EXPECT_EQ(cells(lines[2])[5].rfind("invalid: section width b", 0), 0u) << lines[2];
   std::ofstream(dir / "plain") << "a file, not a directory";
-  expect_bad_input("explore --material steel --out " + (dir / "plain" / "sub").string(), {"--out", "plain", "not a directory"});
+  expect_bad_input("explore --material steel --out " + (dir / "plain" / "sub").string(),
+                   {"--out", "plain", "not a directory"});
   expect_bad_input("explore --material wood --out " + dir.string(), {"'wood'", "steel"});
   expect_bad_input("explore --aspect 0:5:1 --out " + dir.string(), {"--aspect", "0"});
   expect_bad_input("explore --h-mm 0.2:x:0.1 --out " + dir.string(), {"--h-mm", "'x'"});

@@ -52,9 +52,10 @@ TEST(CliFea, PaperRingAt60DegreesAgreesWithTheRod) {
   // sqrt(sigma^2 + 3 tau^2) (MODEL.md §8): measured +2.6 % on this mesh.
   EXPECT_LT(std::abs(row["vm_interior_rel_diff"].get<double>()), 0.06);
   // The relative differences are what the columns say.
-  EXPECT_NEAR(row["Xe_rel_diff"].get<double>(),
-              (row["fea_Xe_mm"].get<double>() - row["rod_Xe_mm"].get<double>()) / std::abs(row["rod_Xe_mm"].get<double>()),
-              1e-9);
+  EXPECT_NEAR(
+      row["Xe_rel_diff"].get<double>(),
+      (row["fea_Xe_mm"].get<double>() - row["rod_Xe_mm"].get<double>()) / std::abs(row["rod_Xe_mm"].get<double>()),
+      1e-9);
   for (const char* f : {"ring.inp", "ring.frd", "ring.dat", "ring_theta60.vtu"})
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   EXPECT_EQ(j["summary"]["mesh"], "24x2x2");

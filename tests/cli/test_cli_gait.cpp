@@ -28,10 +28,11 @@ TEST(CliGait, SeatedCycleColumnsAndSummary) {
   const auto r = run_cli("gait --format json --motion " + kMotions + "seated_flexion.csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  const std::vector<std::string> cols = {"t_s", "theta_deg", "omega_rad_s", "alpha_rad_s2", "Xe_mm", "Ye_mm", "Ze_mm",
-                                         "f_rr_N", "f_rtheta_N", "tau_r_Nm", "Mt_Nm", "sigma_max_MPa", "tau_max_MPa",
-                                         "von_mises_max_MPa", "f_n_N", "f_theta_N", "tau_a_Nm", "f_n_noring_N",
-                                         "f_theta_noring_N", "tau_a_noring_Nm"};
+  const std::vector<std::string> cols = {
+      "t_s",       "theta_deg",     "omega_rad_s",  "alpha_rad_s2",      "Xe_mm",
+      "Ye_mm",     "Ze_mm",         "f_rr_N",       "f_rtheta_N",        "tau_r_Nm",
+      "Mt_Nm",     "sigma_max_MPa", "tau_max_MPa",  "von_mises_max_MPa", "f_n_N",
+      "f_theta_N", "tau_a_Nm",      "f_n_noring_N", "f_theta_noring_N",  "tau_a_noring_Nm"};
   EXPECT_EQ(j["columns"].get<std::vector<std::string>>(), cols);
   EXPECT_EQ(j["rows"].size(), 801u);
   // Minimum-jerk strokes of 90 deg in 1.5 s: peak omega 1.875 * pi/2 / 1.5 rad/s.
@@ -76,8 +77,8 @@ TEST(CliGait, OutDirWritesCsvAndFigures) {
   fs::remove_all(dir);
   const auto r = run_cli("gait --motion " + kMotions + "seated_flexion.csv --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"gait.csv", "gait_angle.png", "gait_xe.png", "gait_stress.png", "gait_forces.png",
-                        "gait_rainflow.png"})
+  for (const char* f :
+       {"gait.csv", "gait_angle.png", "gait_xe.png", "gait_stress.png", "gait_forces.png", "gait_rainflow.png"})
     EXPECT_GT(fs::file_size(dir / f), 1000u) << f;
 }
 

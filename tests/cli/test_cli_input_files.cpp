@@ -66,8 +66,8 @@ TEST(CliInputFiles, SensorCsv) { expect_every_bad_file_refused("sensor --xe-csv"
 
 TEST(CliInputFiles, RodProblemJsonErrorsAreOneLine) {
   // A deeply nested value is named by its type, never dumped.
-  const fs::path deep = write("deep.json", "{\"length\": 1, \"curvature\": " + std::string(5000, '[') +
-                                               std::string(5000, ']') + "}");
+  const fs::path deep =
+      write("deep.json", "{\"length\": 1, \"curvature\": " + std::string(5000, '[') + std::string(5000, ']') + "}");
   expect_bad_input("rod --problem " + deep.string(), {deep.string(), "curvature must be an array of 3 numbers"});
   // Integers are range-checked before narrowing: 2^32 + 2 is not 2.
   const fs::path wrap = write("wrap.json", R"({"length": 1, "stiffness": {"EA": 1, "GJ": 1, "EI22": 1, "EI33": 1},
@@ -82,9 +82,10 @@ TEST(CliInputFiles, RodProblemJsonErrorsAreOneLine) {
 TEST(CliInputFiles, ZeroIsAValueNotNotGiven) {
   expect_bad_input("ring --theta-deg 30 --aspect 0", {"--aspect = 0", "[1, 100]"});
   expect_bad_input("ring --theta-deg 30 --b-mm 0", {"--b-mm = 0", "[0.001, 1000]"});
-  expect_bad_input("ring --theta-deg 30 --material custom --youngs-gpa 0 --poisson 0.3 --density-kg-m3 0"
-                   " --yield-mpa 1 --ultimate-mpa 2 --endurance-mpa 1",
-                   {"--youngs-gpa = 0"});
+  expect_bad_input(
+      "ring --theta-deg 30 --material custom --youngs-gpa 0 --poisson 0.3 --density-kg-m3 0"
+      " --yield-mpa 1 --ultimate-mpa 2 --endurance-mpa 1",
+      {"--youngs-gpa = 0"});
   expect_bad_input("figures --threads 0 --out " + (dir() / "figs").string(), {"--threads = 0", "[1, 64]"});
 }
 

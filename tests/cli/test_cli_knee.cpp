@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,9 +16,9 @@
 namespace kneering {
 namespace {
 
+using nlohmann::json;
 using test::expect_bad_input;
 using test::run_cli;
-using nlohmann::json;
 constexpr double kPi = std::numbers::pi;
 
 json run_json(const std::string& args) {
@@ -34,7 +34,6 @@ std::vector<std::string> lines_of(const std::string& text) {
   for (std::string l; std::getline(in, l);) out.push_back(l);
   return out;
 }
-
 
 // ---- knee ------------------------------------------------------------------
 
@@ -58,15 +57,16 @@ TEST(CliKnee, Model3RowsAgreeWithTheClosedForms) {
   for (const json& row : doc["rows"]) {
     const double t = row["theta_deg"].get<double>() * kPi / 180;
     // contact = x0 - s_roll + s_slide; v = omega * (rho, ds_slide/dtheta); (7), (8) in mm.
-    EXPECT_NEAR(row["contact_mm"].get<double>(),
-                27 - row["s_roll_mm"].get<double>() + row["s_slide_mm"].get<double>(), 1e-8);
-    EXPECT_NEAR(row["s_slide_mm"].get<double>(), a * (0.113 * std::pow(t, 4) - 0.358 * std::pow(t, 3) + 0.098 * t * t + 0.876 * t), 1e-8);
+    EXPECT_NEAR(row["contact_mm"].get<double>(), 27 - row["s_roll_mm"].get<double>() + row["s_slide_mm"].get<double>(),
+                1e-8);
+    EXPECT_NEAR(row["s_slide_mm"].get<double>(),
+                a * (0.113 * std::pow(t, 4) - 0.358 * std::pow(t, 3) + 0.098 * t * t + 0.876 * t), 1e-8);
     EXPECT_NEAR(row["h_mm"].get<double>(), a * (-0.107 * std::pow(t, 3) + 0.493 * t * t + 0.146 * t), 1e-8);
     EXPECT_NEAR(row["v_roll_mm_s"].get<double>(), w * row["rho_mm"].get<double>(), 1e-7);
     EXPECT_NEAR(row["ratio"].get<double>(), row["v_roll_mm_s"].get<double>() / row["v_slide_mm_s"].get<double>(), 1e-8);
     if (std::abs(t - kPi / 2) < 1e-12) {
       EXPECT_NEAR(row["s_roll_mm"].get<double>(), a * std::comp_ellint_2(e), 1e-7);  // quarter perimeter
-      EXPECT_NEAR(row["rho_mm"].get<double>(), b * b / a, 1e-8);                    // end of the major axis
+      EXPECT_NEAR(row["rho_mm"].get<double>(), b * b / a, 1e-8);                     // end of the major axis
     }
   }
   EXPECT_EQ(doc["summary"]["model"], "3");
@@ -140,7 +140,8 @@ TEST(CliKnee, GeometryReachesTheDynamics) {
   ASSERT_EQ(k["rows"].size(), d["rows"].size());
   for (size_t i = 0; i < k["rows"].size(); ++i)
     EXPECT_NEAR(1e3 * (d["rows"][i]["r_m"].get<double>() - 0.2453), k["rows"][i]["h_mm"].get<double>(), 1e-8) << i;
-  EXPECT_NEAR(k["rows"][3]["h_mm"].get<double>() / 30, run_json("knee --model 3 --theta-deg 90")["rows"][0]["h_mm"].get<double>() / 25.3, 1e-12);
+  EXPECT_NEAR(k["rows"][3]["h_mm"].get<double>() / 30,
+              run_json("knee --model 3 --theta-deg 90")["rows"][0]["h_mm"].get<double>() / 25.3, 1e-12);
 }
 
 TEST(CliKnee, BadInput) {
@@ -220,8 +221,7 @@ TEST(CliDynamics, RingLoadsShiftTheUnknownsByMinusThemselves) {
   }
   // The no-ring columns are what --ring off prints.
   const json bare = run_json("dynamics --theta-deg 0:30:15 --knee bio");
-  for (size_t i = 0; i < 3; ++i)
-    EXPECT_EQ(doc["rows"][i]["f_n_noring_N"], bare["rows"][i]["f_n_N"]);
+  for (size_t i = 0; i < 3; ++i) EXPECT_EQ(doc["rows"][i]["f_n_noring_N"], bare["rows"][i]["f_n_N"]);
   EXPECT_EQ(doc["summary"]["ring"], "on");
 }
 

@@ -70,7 +70,8 @@ TEST(CliOptions, OptionsAViewDoesNotDrawAreRefused) {
   expect_bad_input("render --view knee --material delrin --out " + out, {"--material", "--view knee"});
   expect_bad_input("render --view knee --tolerance 1e-8 --out " + out, {"--tolerance", "--view knee"});
   expect_bad_input("render --view ring --knee-models 1,2 --out " + out, {"--knee-models", "--view ring"});
-  expect_bad_input("render --view knee --knee-model 1 --knee-models 2 --out " + out, {"--knee-model 1", "--knee-models 2"});
+  expect_bad_input("render --view knee --knee-model 1 --knee-models 2 --out " + out,
+                   {"--knee-model 1", "--knee-models 2"});
   EXPECT_FALSE(fs::exists(out));
 }
 

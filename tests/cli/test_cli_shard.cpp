@@ -40,8 +40,8 @@ std::set<std::string> png_files(const fs::path& dir) {
 
 std::string slice(int k, int n) {
   const fs::path dir = scratch("slice" + std::to_string(k) + "of" + std::to_string(n));
-  const auto r = run_cli("explore " + kGrid + " --jobs 1 --shard " + std::to_string(k) + "/" +
-                         std::to_string(n) + " --out " + dir.string());
+  const auto r = run_cli("explore " + kGrid + " --jobs 1 --shard " + std::to_string(k) + "/" + std::to_string(n) +
+                         " --out " + dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return dir.string();
 }
@@ -92,13 +92,15 @@ TEST_F(CliShard, MergeEqualsTheUnshardedRun) {
 TEST_F(CliShard, MergeRefusesBadSets) {
   const std::string out = scratch("refused").string();
   expect_bad_input("merge " + slices_[0] + " " + slices_[1] + " --no-maps --out " + out, {"slice(s) 2 of 3 missing"});
-  expect_bad_input("merge " + slices_[0] + " " + slices_[1] + " " + slices_[1] + " " + slices_[2] + " --no-maps --out " + out,
-                   {"slice 1/3 is given twice"});
+  expect_bad_input(
+      "merge " + slices_[0] + " " + slices_[1] + " " + slices_[1] + " " + slices_[2] + " --no-maps --out " + out,
+      {"slice 1/3 is given twice"});
   expect_bad_input("merge " + whole_ + " --no-maps --out " + out, {"not a slice"});
   expect_bad_input("merge " + out + "-none --no-maps --out " + out, {"does not exist"});
   // A slice of another grid (another safety target) and of another version.
   const fs::path other = scratch("other-grid");
-  ASSERT_EQ(run_cli("explore " + kGrid + " --safety-target 2 --jobs 1 --shard 2/3 --out " + other.string()).exit_code, 0);
+  ASSERT_EQ(run_cli("explore " + kGrid + " --safety-target 2 --jobs 1 --shard 2/3 --out " + other.string()).exit_code,
+            0);
   expect_bad_input("merge " + slices_[0] + " " + slices_[1] + " " + other.string() + " --no-maps --out " + out,
                    {"different grids"});
   const fs::path old = scratch("old-version");

@@ -49,8 +49,8 @@ TEST(CliSignOff, EveryBodyOrKneeCommandHasTheSubjectOptions) {
       EXPECT_EQ(r.out.find(flag) != std::string::npos, body) << cmd << " " << flag;
   }
   const auto assess = run_cli("assess --help");
-  for (const char* flag : {"--population", "--tol-h-mm", "--tol-b-mm", "--tol-radius-mm", "--tol-youngs-pct",
-                           "--tol-yield-pct"})
+  for (const char* flag :
+       {"--population", "--tol-h-mm", "--tol-b-mm", "--tol-radius-mm", "--tol-youngs-pct", "--tol-yield-pct"})
     EXPECT_NE(assess.out.find(flag), std::string::npos) << "assess lacks " << flag;
   EXPECT_NE(run_cli("explore --help").out.find("--population"), std::string::npos);
 }
@@ -130,7 +130,8 @@ TEST(CliSignOff, PopulationSummaryIsTheWorstSubject) {
   // A subject row equals assess run for that subject alone.
   const auto one = run_json("assess --knee bio --theta-deg 0:120:10 --height-m 1.90 --body-mass-kg 105");
   EXPECT_EQ(rows[3]["subject"], "tall_heavy");
-  for (const char* k : {"yield_safety_factor", "fatigue_safety_factor", "max_delta_tau_a_Nm", "min_sensitivity_mm_per_deg"})
+  for (const char* k :
+       {"yield_safety_factor", "fatigue_safety_factor", "max_delta_tau_a_Nm", "min_sensitivity_mm_per_deg"})
     EXPECT_EQ(rows[3][k], one["summary"][k]) << k;
 }
 
@@ -184,8 +185,9 @@ TEST(CliSignOff, MalformedPopulationFilesExit2WithLineAndColumn) {
 // explore --population: each design's numbers are its worst subject's, the
 // same as assess --population gives for that design.
 TEST(CliSignOff, ExplorePopulationMapsEachDesignsWorstCase) {
-  const fs::path pop = scratch("three.csv", "subject,height_m,body_mass_kg,knee_scale\nsmall,1.5,48,\n"
-                                            "big,1.9,100,\nknee,1.7,70,1.3\n");
+  const fs::path pop = scratch("three.csv",
+                               "subject,height_m,body_mass_kg,knee_scale\nsmall,1.5,48,\n"
+                               "big,1.9,100,\nknee,1.7,70,1.3\n");
   const fs::path dir = fs::path(KNEERING_TEST_OUT) / "cli_sign_off" / "explore";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -208,8 +210,8 @@ TEST(CliSignOff, ExplorePopulationMapsEachDesignsWorstCase) {
     ASSERT_EQ(v.size(), cols.size()) << line;
     std::map<std::string, std::string> row;
     for (size_t i = 0; i < cols.size(); ++i) row[cols[i]] = v[i];
-    const auto one = run_json("assess --knee bio --theta-deg 0:120:20 --aspect " + row["aspect"] +
-                              " --population " + pop.string());
+    const auto one =
+        run_json("assess --knee bio --theta-deg 0:120:20 --aspect " + row["aspect"] + " --population " + pop.string());
     for (const char* k : {"yield_safety_factor", "fatigue_safety_factor", "max_delta_tau_a_Nm", "peak_von_mises_MPa"}) {
       const double x = std::stod(row[k]), y = one["summary"][k];
       EXPECT_NEAR(x, y, 1e-6 * std::abs(y)) << k << " aspect " << row["aspect"];

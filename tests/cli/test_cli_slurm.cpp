@@ -23,8 +23,7 @@ namespace {
 const std::string kScript = std::string(KNEERING_SOURCE_DIR) + "/scripts/slurm-local.sh";
 // Three materials x 5 b/h x 4 h on a 2-degree range: each of the 3 tasks has
 // seconds of work (array tasks start at most once a second).
-const std::string kGrid =
-    "--material steel,delrin,titanium --aspect 2:10:2 --h-mm 0.3:0.9:0.2 --theta-deg 0:120:2";
+const std::string kGrid = "--material steel,delrin,titanium --aspect 2:10:2 --h-mm 0.3:0.9:0.2 --theta-deg 0:120:2";
 
 std::set<std::string> png_files(const fs::path& dir) {
   std::set<std::string> out;
@@ -56,8 +55,8 @@ TEST_F(CliSlurm, JobArrayAndMergeEqualTheUnshardedRun) {
 
   const auto t0 = std::chrono::steady_clock::now();
   // --time bounds a hang of the scheduler (minutes), it measures nothing.
-  const auto r = run_cli("explore " + kGrid + " --slurm 3 --wait --slurm-args '--time=10' --out " +
-                         (root / "cluster").string());
+  const auto r =
+      run_cli("explore " + kGrid + " --slurm 3 --wait --slurm-args '--time=10' --out " + (root / "cluster").string());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("array_job="), std::string::npos) << r.out;

@@ -141,11 +141,9 @@ TEST(DesignState, BadSessionsAreRefusedWithTheKey) {
             std::string::npos);
   EXPECT_NE(message(R"({"version": 1})").find("'format'"), std::string::npos);
   EXPECT_NE(message(R"({"format": "kneering-session", "version": 7})").find("version"), std::string::npos);
-  EXPECT_NE(message(head + R"("theta_deg": "thirty"})").find("'theta_deg' has the wrong type"),
-            std::string::npos);
+  EXPECT_NE(message(head + R"("theta_deg": "thirty"})").find("'theta_deg' has the wrong type"), std::string::npos);
   EXPECT_NE(message(head + R"("theta_deg": 200})").find("theta = 200 deg"), std::string::npos);
-  EXPECT_NE(message(head + R"("section": {"aspekt": 2}})").find("unknown key 'section.aspekt'"),
-            std::string::npos);
+  EXPECT_NE(message(head + R"("section": {"aspekt": 2}})").find("unknown key 'section.aspekt'"), std::string::npos);
   EXPECT_NE(message(head + R"("solver": {"nodes": 8.5}})").find("'solver.nodes' must be an integer"),
             std::string::npos);
   EXPECT_NE(message(head + R"("knee_model": "4"})").find("knee model '4'"), std::string::npos);

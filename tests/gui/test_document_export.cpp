@@ -58,7 +58,8 @@ TEST(DocumentExport, CommandLinesCarryTheDesignAndRun) {
   // The report's numbers are assess's for the same options: the design's b = 3.2 mm, R = 70 mm.
   QStringList assess = report.mid(1, report.size() - 3);
   assess.prepend("assess");
-  assess << "--format" << "json";
+  assess << "--format"
+         << "json";
   QProcess p;
   p.start(KNEERING_CLI_EXE, assess);
   p.waitForFinished(120000);

@@ -36,8 +36,8 @@ bool wheel(QWidget* w, int notches = 3) {
   const QPointF at(w->width() / 2.0, w->height() / 2.0);
   bool taken = false;
   for (int i = 0; i < notches; ++i) {
-    QWheelEvent e(at, w->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
-                  Qt::NoScrollPhase, false);
+    QWheelEvent e(at, w->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase,
+                  false);
     e.setAccepted(false);
     QApplication::sendEvent(w, &e);
     taken = taken || e.isAccepted();
@@ -112,11 +112,11 @@ TEST_F(WindowTest, ABadEntryIsRefusedFramedAndNamedNotApplied) {
     const char* typed;
     const char* expected;  // in the status bar
   };
-  for (const Case& k : {Case{"theta", "150", "theta = 150 deg is out of range [0, 120] deg"},
-                        Case{"aspect", "25", "b/h = 25 is out of range [1, 20]"},
-                        Case{"aspect", "-3", "b/h = -3 is out of range [1, 20]"},
-                        Case{"R", "7x6", "'7x6' is not a number"},
-                        Case{"nodes", "8.5", "solver nodes = 8.5 is not an integer"}}) {
+  for (const Case& k :
+       {Case{"theta", "150", "theta = 150 deg is out of range [0, 120] deg"},
+        Case{"aspect", "25", "b/h = 25 is out of range [1, 20]"},
+        Case{"aspect", "-3", "b/h = -3 is out of range [1, 20]"}, Case{"R", "7x6", "'7x6' is not a number"},
+        Case{"nodes", "8.5", "solver nodes = 8.5 is not an integer"}}) {
     widgets::FieldSpinBox* box = c->number_box(k.id);
     type_into(box, k.typed);
     EXPECT_TRUE(box->refused_shown()) << k.id;
@@ -258,8 +258,8 @@ TEST(Autosave, AfterACrashTheSessionIsOfferedBackAndAfterACleanExitNot) {
   a.h_mm = 0.4;
   // A fake crash: an autosave and no clean-exit marker.
   QString error;
-  ASSERT_TRUE(widgets::write_session(QDir(dir.path()).filePath("autosave.kneering.json"),
-                                     state::Session{current, a}, &error));
+  ASSERT_TRUE(
+      widgets::write_session(QDir(dir.path()).filePath("autosave.kneering.json"), state::Session{current, a}, &error));
   int asked = 0;
   const auto yes = [&](const QString&) {
     ++asked;

@@ -48,8 +48,8 @@ QImage on_screen(QWidget* w) {
 }  // namespace
 
 TEST_F(WindowTest, TheScreenShowsWhatTheViewsRendered) {
-  for (widgets::VtkGlWidget* view : {static_cast<widgets::VtkGlWidget*>(window->ring_view()),
-                                     static_cast<widgets::VtkGlWidget*>(window->plots())}) {
+  for (widgets::VtkGlWidget* view :
+       {static_cast<widgets::VtkGlWidget*>(window->ring_view()), static_cast<widgets::VtkGlWidget*>(window->plots())}) {
     const long before = view->framesRendered();
     view->requestRender();
     ASSERT_TRUE(wait_for_frame(view, before));

@@ -32,8 +32,10 @@ class Heartbeat {
   Heartbeat() {
     timer_.setInterval(10);
     QObject::connect(&timer_, &QTimer::timeout, [this] {
-      if (clock_.isValid()) worst_ms_ = std::max(worst_ms_, clock_.restart());
-      else clock_.start();
+      if (clock_.isValid())
+        worst_ms_ = std::max(worst_ms_, clock_.restart());
+      else
+        clock_.start();
     });
     timer_.start();
   }
@@ -160,7 +162,8 @@ TEST_F(WindowTest, RandomActionsNeverStallAndEndOnTheLastState) {
   ASSERT_TRUE(window->wait_until_idle(test::kSettleMs));
   QTest::qWait(100);
   std::printf("robustness: %d actions (%d session loads, %d refused) in %.1f s, longest event-loop gap %lld ms\n",
-              actions, loads, refused, static_cast<double>(clock.elapsed()) / 1000.0, static_cast<long long>(beat.worst_ms()));
+              actions, loads, refused, static_cast<double>(clock.elapsed()) / 1000.0,
+              static_cast<long long>(beat.worst_ms()));
   EXPECT_LE(beat.worst_ms(), kHangMs) << "the event loop hung";
   EXPECT_TRUE(window->state() == asked) << state::to_json_text(window->state()) << "\nasked\n"
                                         << state::to_json_text(asked);

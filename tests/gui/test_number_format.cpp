@@ -53,7 +53,8 @@ TEST(NumberFormat, SiPrefixKeepsTheNumberBetweenOneAndAThousand) {
 
 TEST(NumberFormat, ExpressionsDoNotBreakInside) {
   const std::string nb = "\u00A0";
-  EXPECT_EQ(keep_expressions_together("n_y = 2.3 at θ = 40°"), "n_y" + nb + "=" + nb + "2.3 at θ" + nb + "=" + nb + "40°");
+  EXPECT_EQ(keep_expressions_together("n_y = 2.3 at θ = 40°"),
+            "n_y" + nb + "=" + nb + "2.3 at θ" + nb + "=" + nb + "40°");
   EXPECT_EQ(keep_expressions_together("|Δτ_a| ≤ 0.062 N·m"), "|Δτ_a|" + nb + "≤" + nb + "0.062" + nb + "N·m");
 }
 

@@ -49,7 +49,8 @@ QString write_sine_csv(const QTemporaryDir& dir, double rate_hz = 100, double se
   QTextStream out(&f);
   out << "t_s,theta_deg\n";
   const int n = static_cast<int>(std::lround(seconds * rate_hz));
-  for (int i = 0; i <= n; ++i) out << QString::number(i / rate_hz, 'g', 12) << "," << QString::number(theta_deg(i / rate_hz), 'g', 12) << "\n";
+  for (int i = 0; i <= n; ++i)
+    out << QString::number(i / rate_hz, 'g', 12) << "," << QString::number(theta_deg(i / rate_hz), 'g', 12) << "\n";
   return path;
 }
 

@@ -91,8 +91,9 @@ TEST(GuiExecutable, HeadlessHandsTheWorkToTheCliRenderer) {
   const std::string png = out_dir() + "/headless.png";
   QFile::remove(QString::fromStdString(png));
   // No display for this one: the headless path must not need X.
-  const auto r = kneering::test::run_process("env -u DISPLAY KNEERING_CLI=" + std::string(KNEERING_CLI) + " " +
-                                             gui_exe() + " --headless --theta-deg 30 --size 640x480 --screenshot " + png);
+  const auto r =
+      kneering::test::run_process("env -u DISPLAY KNEERING_CLI=" + std::string(KNEERING_CLI) + " " + gui_exe() +
+                                  " --headless --theta-deg 30 --size 640x480 --screenshot " + png);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   QImage image(QString::fromStdString(png));
   ASSERT_FALSE(image.isNull()) << png;

@@ -3,8 +3,8 @@
 #include <QFile>
 #include <QTemporaryDir>
 
-#include "kneering/widgets/controls_panel.hpp"
 #include "kneering/state/design_state_json.hpp"
+#include "kneering/widgets/controls_panel.hpp"
 #include "state_fixture.hpp"
 #include "window_fixture.hpp"
 

@@ -70,7 +70,7 @@ TEST(SignOffState, ToleranceVerdictIsTheWorstCorner) {
   worst.aspect = 6.35 / 0.655;  // b stays 6.35 mm: the tolerance moves h alone
   worst.material = "custom";
   const Material steel = material_by_name("steel");
-  worst.custom = {steel.E * 1.03e-9, steel.nu, steel.density, steel.yield * 1e-6, steel.ultimate * 1e-6,
+  worst.custom = {steel.E * 1.03e-9,     steel.nu, steel.density, steel.yield * 1e-6, steel.ultimate * 1e-6,
                   steel.endurance * 1e-6};
   const state::VerdictData w = state::compute_verdict(worst);
   EXPECT_NEAR(v.yield_safety_factor, w.yield_safety_factor, 1e-7 * w.yield_safety_factor);

@@ -42,10 +42,14 @@ TEST_F(WindowTest, SubjectFieldsEditTheStateAndTolerancesNameTheCorner) {
   EXPECT_DOUBLE_EQ(window->state().subject.height_m, 1.80);
   panel->field("tol_h")->setValue(0.02);
   EXPECT_DOUBLE_EQ(window->state().tolerances.h_mm, 0.02);
-  ASSERT_TRUE(wait_for([&] { return !window->verdict()->busy() && window->verdict()->verdict_state() &&
-                                    window->verdict()->verdict_state()->tolerances.h_mm == 0.02; },
-                       kSettleMs));
-  EXPECT_TRUE(window->verdict()->governs_text().contains("tolerance corners")) << window->verdict()->governs_text().toStdString();
+  ASSERT_TRUE(wait_for(
+      [&] {
+        return !window->verdict()->busy() && window->verdict()->verdict_state() &&
+               window->verdict()->verdict_state()->tolerances.h_mm == 0.02;
+      },
+      kSettleMs));
+  EXPECT_TRUE(window->verdict()->governs_text().contains("tolerance corners"))
+      << window->verdict()->governs_text().toStdString();
   EXPECT_TRUE(window->verdict()->governs_text().contains("h +0.02 mm"));
   // A tolerance larger than h/2 is refused, never solved.
   panel->field("tol_h")->setValue(1.0);
@@ -57,13 +61,15 @@ TEST_F(WindowTest, PopulationDockMarksTheGoverningSubjectAndShowsAClickedOne) {
   widgets::PopulationPanel* pop = window->population();
   ASSERT_NE(pop, nullptr);
   QString error;
-  EXPECT_FALSE(pop->load(QString::fromStdString(population_file("kneering_bad_pop.csv",
-                                                                "subject,height_m,body_mass_kg\na,1.7,x\n")), &error));
+  EXPECT_FALSE(pop->load(
+      QString::fromStdString(population_file("kneering_bad_pop.csv", "subject,height_m,body_mass_kg\na,1.7,x\n")),
+      &error));
   EXPECT_TRUE(error.contains("line 2 column 3")) << error.toStdString();
-  ASSERT_TRUE(pop->load(QString::fromStdString(population_file(
-                            "kneering_pop.csv", "subject,height_m,body_mass_kg,knee_scale\nsmall,1.5,48,\n"
-                                                "big,1.9,100,\nknee,1.7,70,1.3\n")),
-                        &error))
+  ASSERT_TRUE(
+      pop->load(QString::fromStdString(population_file("kneering_pop.csv",
+                                                       "subject,height_m,body_mass_kg,knee_scale\nsmall,1.5,48,\n"
+                                                       "big,1.9,100,\nknee,1.7,70,1.3\n")),
+                &error))
       << error.toStdString();
   ASSERT_TRUE(wait_for([&] { return pop->data() && !pop->busy(); }, kSettleMs));
   const state::PopulationData* d = pop->data();

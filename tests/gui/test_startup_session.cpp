@@ -27,7 +27,10 @@ std::vector<std::pair<std::string, std::string>> bad_sessions(const QTemporaryDi
   const std::string d = dir.path().toStdString();
   std::ofstream(d + "/range.json") << R"({"format": "kneering-session", "version": 1, "section": {"aspect": 55}})";
   std::ofstream(d + "/garbage.json") << "{\"format\": ";
-  std::ofstream(d + "/binary.json", std::ios::binary) << std::string("\x7f" "ELF\0\0\0", 7);
+  std::ofstream(d + "/binary.json", std::ios::binary) << std::string(
+      "\x7f"
+      "ELF\0\0\0",
+      7);
   std::ofstream(d + "/empty.json");
   fs::create_directories(d + "/folder.json");
   return {{d + "/range.json", "b/h = 55 is out of range [1, 20]"},

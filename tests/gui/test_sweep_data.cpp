@@ -41,7 +41,8 @@ TEST_P(SweepOfDesign, AgreesWithTheCoreAndWithEquations6) {
   for (std::size_t i = 0; i < d.ring_count; ++i) {
     const double theta = deg_to_rad(d.theta_deg[i]);
     // Contact positions of Models 1-3 are the knee model's.
-    EXPECT_DOUBLE_EQ(d.contact_mm[2][i], 1e3 * knee_kinematics(KneeModel::RollingSliding, theta, geom, body.omega).contact);
+    EXPECT_DOUBLE_EQ(d.contact_mm[2][i],
+                     1e3 * knee_kinematics(KneeModel::RollingSliding, theta, geom, body.omega).contact);
     // The ring by continuation agrees with an independent cold solve.
     const RingSolution ref = model.solve(theta);
     ASSERT_TRUE(ref.summary.IsSolutionUsable()) << ref.summary.BriefReport();
@@ -62,8 +63,7 @@ TEST_P(SweepOfDesign, AgreesWithTheCoreAndWithEquations6) {
   EXPECT_NEAR(d.Xe_mm[0], 0.0, 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(PinAndModel3, SweepOfDesign,
-                         ::testing::Values(KneeModel::Pin, KneeModel::RollingSliding));
+INSTANTIATE_TEST_SUITE_P(PinAndModel3, SweepOfDesign, ::testing::Values(KneeModel::Pin, KneeModel::RollingSliding));
 
 TEST(SweepData, CancelKeepsThePrefixAndSaysSo) {
   DesignState s;

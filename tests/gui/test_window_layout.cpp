@@ -44,7 +44,8 @@ QString write_motion(const QTemporaryDir& dir) {
   EXPECT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Text));
   QTextStream out(&f);
   out << "t_s,theta_deg\n";
-  for (int i = 0; i <= 200; ++i) out << i / 100.0 << "," << 40 + 30 * std::sin(2 * std::numbers::pi * i / 100.0) << "\n";
+  for (int i = 0; i <= 200; ++i)
+    out << i / 100.0 << "," << 40 + 30 * std::sin(2 * std::numbers::pi * i / 100.0) << "\n";
   return path;
 }
 
@@ -88,9 +89,7 @@ class LayoutTest : public WindowTest, public ::testing::WithParamInterface<QSize
     EXPECT_EQ(clipped_texts(boxes), "") << state << " at " << GetParam().width() << "x" << GetParam().height();
   }
   // The 3D view's share of the centre's height.
-  double view_share() const {
-    return double(window->ring_view()->height()) / window->view_area()->height();
-  }
+  double view_share() const { return double(window->ring_view()->height()) / window->view_area()->height(); }
 };
 
 TEST_P(LayoutTest, PresentationModeHasNoClippedTextAndKeepsTheWindowSize) {
@@ -116,7 +115,8 @@ TEST_P(LayoutTest, OpeningAMotionKeepsTheWindowTheSliderAndTheView) {
   EXPECT_GE(view_share(), 0.4) << "3D view " << window->ring_view()->height() << " of " << window->view_area()->height()
                                << ", timeline " << window->timeline()->height();
   // The speed box never covers the time readout.
-  const QRect speed(window->timeline()->speed_box()->mapTo(window.get(), QPoint()), window->timeline()->speed_box()->size());
+  const QRect speed(window->timeline()->speed_box()->mapTo(window.get(), QPoint()),
+                    window->timeline()->speed_box()->size());
   auto* time = window->timeline()->findChild<QLabel*>("timeline_time");
   ASSERT_TRUE(time);
   const QRect readout(time->mapTo(window.get(), QPoint()), time->size());
@@ -127,10 +127,9 @@ TEST_P(LayoutTest, OpeningAMotionKeepsTheWindowTheSliderAndTheView) {
   EXPECT_GE(view_share(), 0.4);
 }
 
-INSTANTIATE_TEST_SUITE_P(Sizes, LayoutTest, ::testing::Values(QSize(1280, 800), QSize(1920, 1080)),
-                         [](const auto& p) {
-                           return std::to_string(p.param.width()) + "x" + std::to_string(p.param.height());
-                         });
+INSTANTIATE_TEST_SUITE_P(Sizes, LayoutTest, ::testing::Values(QSize(1280, 800), QSize(1920, 1080)), [](const auto& p) {
+  return std::to_string(p.param.width()) + "x" + std::to_string(p.param.height());
+});
 
 TEST_F(WindowTest, ViewMenuDockTogglesWorkAndTheCameraInUseIsChecked) {
   for (const char* name : {"dock_controls", "dock_readouts", "dock_plots", "dock_verdict"}) {
@@ -239,8 +238,8 @@ TEST(GuiCommandLine, QtOptionsAreAcceptedAndLabelBoxesAreWritten) {
     f.write("QLabel#explanation { font-weight: bold; }\n");
   }
   QProcess p;
-  p.start(KNEERING_GUI_EXE, {"-style", "Fusion", "-stylesheet", qss, "-platformtheme=none", "--reverse",
-                             "--screenshot", png, "--label-boxes", json, "--size", "1280x800", "--presentation"});
+  p.start(KNEERING_GUI_EXE, {"-style", "Fusion", "-stylesheet", qss, "-platformtheme=none", "--reverse", "--screenshot",
+                             png, "--label-boxes", json, "--size", "1280x800", "--presentation"});
   ASSERT_TRUE(p.waitForFinished(180000));
   EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
   EXPECT_TRUE(QFile::exists(png));

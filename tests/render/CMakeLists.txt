@@ -22,18 +22,18 @@ kneering_add_gtest(test_vector_cli SOURCES test_vector_cli.cpp
 # the routing of kneering-cli, exactly as kneering-cli does.
 kneering_add_gtest(test_scene_osmesa
   SOURCES test_scene_pick.cpp test_charts.cpp test_overlay_layout.cpp
-          ${PROJECT_SOURCE_DIR}/app/cli/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/osmesa_context.cpp
+          ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_context.cpp
   LIBS ${OSMESA_LIBRARY} kneering::scene kneering_png_image LABELS render)
-target_include_directories(test_scene_osmesa PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
+target_include_directories(test_scene_osmesa PRIVATE ${PROJECT_SOURCE_DIR}/app/cli ${PROJECT_SOURCE_DIR}/app/cli/common ${PROJECT_SOURCE_DIR}/app/cli/compute ${PROJECT_SOURCE_DIR}/app/cli/draw ${PROJECT_SOURCE_DIR}/app/cli/explore ${PROJECT_SOURCE_DIR}/app/cli/report)
 set_target_properties(test_scene_osmesa PROPERTIES ENABLE_EXPORTS ON)
 vtk_module_autoinit(TARGETS test_scene_osmesa MODULES ${VTK_LIBRARIES})
 
 # The knee close-up (KneeView) in-process through OSMesa, as test_scene_osmesa.
 kneering_add_gtest(test_knee_view
   SOURCES test_knee_view.cpp
-          ${PROJECT_SOURCE_DIR}/app/cli/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/osmesa_context.cpp
+          ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_context.cpp
   LIBS ${OSMESA_LIBRARY} kneering::scene kneering_png_image LABELS render)
-target_include_directories(test_knee_view PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
+target_include_directories(test_knee_view PRIVATE ${PROJECT_SOURCE_DIR}/app/cli ${PROJECT_SOURCE_DIR}/app/cli/common ${PROJECT_SOURCE_DIR}/app/cli/compute ${PROJECT_SOURCE_DIR}/app/cli/draw ${PROJECT_SOURCE_DIR}/app/cli/explore ${PROJECT_SOURCE_DIR}/app/cli/report)
 set_target_properties(test_knee_view PROPERTIES ENABLE_EXPORTS ON)
 vtk_module_autoinit(TARGETS test_knee_view MODULES ${VTK_LIBRARIES})
 
@@ -50,11 +50,11 @@ kneering_add_gtest(test_report_cli SOURCES test_report_cli.cpp
 # in-process through the OSMesa routing (as test_knee_view).
 kneering_add_gtest(test_export_cli
   SOURCES test_export_cli.cpp
-          ${PROJECT_SOURCE_DIR}/app/cli/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/osmesa_context.cpp
+          ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_context.cpp
   LIBS ${OSMESA_LIBRARY} kneering::core kneering_png_image kneering_test_support nlohmann_json::nlohmann_json
        ${VTK_LIBRARIES}
   LABELS render)
-target_include_directories(test_export_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
+target_include_directories(test_export_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli ${PROJECT_SOURCE_DIR}/app/cli/common ${PROJECT_SOURCE_DIR}/app/cli/compute ${PROJECT_SOURCE_DIR}/app/cli/draw ${PROJECT_SOURCE_DIR}/app/cli/explore ${PROJECT_SOURCE_DIR}/app/cli/report)
 set_target_properties(test_export_cli PROPERTIES ENABLE_EXPORTS ON)
 vtk_module_autoinit(TARGETS test_export_cli MODULES ${VTK_LIBRARIES})
 

@@ -11,8 +11,8 @@
 namespace kneering::test {
 
 std::array<int, 3> Image::rgb(int x, int y) const {
-  const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) *
-                   static_cast<size_t>(channels);
+  const size_t i =
+      (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * static_cast<size_t>(channels);
   if (channels < 3) return {data[i], data[i], data[i]};
   return {data[i], data[i + 1], data[i + 2]};
 }
@@ -28,7 +28,8 @@ Image from_reader(vtkPNGReader* reader) {
   im.height = dims[1];
   im.channels = d->GetNumberOfScalarComponents();
   const auto* p = static_cast<const std::uint8_t*>(d->GetScalarPointer());
-  im.data.assign(p, p + static_cast<size_t>(im.width) * static_cast<size_t>(im.height) * static_cast<size_t>(im.channels));
+  im.data.assign(p,
+                 p + static_cast<size_t>(im.width) * static_cast<size_t>(im.height) * static_cast<size_t>(im.channels));
   return im;
 }
 }  // namespace

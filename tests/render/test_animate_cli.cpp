@@ -66,7 +66,8 @@ TEST(AnimateCli, DefaultCycleReturnsToTheStart) {
   // 0 -> 120 -> 0 by 2 deg: 61 + 60 frames; the last is theta = 0 again and
   // draws exactly the first, the middle one (120 deg) differs.
   const fs::path out = fresh("cycle");
-  const ProcessResult r = run_cli("animate --view knee --size 160x120 --name 'knee_{frame:03}.png' --out " + out.string());
+  const ProcessResult r =
+      run_cli("animate --view knee --size 160x120 --name 'knee_{frame:03}.png' --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto files = listing(out);
   ASSERT_EQ(files.size(), 121u);
@@ -88,7 +89,8 @@ TEST(AnimateCli, MotionGivesOneFramePerSample) {
     for (int i = 0; i < 7; ++i) f << 0.1 * i << "," << 10.0 * i << "\n";
   }
   const fs::path out = dir / "frames";
-  const ProcessResult r = run_cli("animate --view both --motion " + csv.string() + " --size 400x240 --out " + out.string());
+  const ProcessResult r =
+      run_cli("animate --view both --motion " + csv.string() + " --size 400x240 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(listing(out).size(), 7u);
 }
@@ -104,7 +106,8 @@ TEST(AnimateCli, VideoHasOneFramePerSample) {
   EXPECT_EQ(listing(dir), std::vector<std::string>{"sweep.ogv"});  // no temporary left
   const ProcessResult p = run_process(
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " + ogv.string());
+      "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " +
+      ogv.string());
   ASSERT_EQ(p.exit_code, 0) << p.err;
   EXPECT_EQ(p.out, "theora,320,240,11\n");  // 0, 3, ..., 30 deg
 }
@@ -139,8 +142,9 @@ TEST(AnimateCli, InterruptLeavesNothing) {
   const fs::path dir = fresh("interrupt");
   fs::create_directories(dir);
   const fs::path out = dir / "long.ogv";
-  const ProcessResult r = run_process("sh -c '" KNEERING_CLI " animate --view both --size 640x480 --theta-deg 0:150:0.5 --out " +
-                                      out.string() + " & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo rc=$?'");
+  const ProcessResult r =
+      run_process("sh -c '" KNEERING_CLI " animate --view both --size 640x480 --theta-deg 0:150:0.5 --out " +
+                  out.string() + " & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo rc=$?'");
   EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
   EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
   EXPECT_TRUE(listing(dir).empty()) << "left behind in " << dir;
@@ -154,8 +158,8 @@ TEST(RenderViewCli, KneeRingAndBoth) {
   std::vector<std::vector<unsigned char>> png;
   for (const char* v : {"ring", "knee", "both"}) {
     const fs::path f = dir / (std::string(v) + ".png");
-    const ProcessResult r = run_cli("render --theta-deg 40 --knee bio --size 640x400 --view " + std::string(v) +
-                                    " --out " + f.string());
+    const ProcessResult r =
+        run_cli("render --theta-deg 40 --knee bio --size 640x400 --view " + std::string(v) + " --out " + f.string());
     ASSERT_EQ(r.exit_code, 0) << v << ": " << r.err;
     EXPECT_TRUE(r.out.empty());
     const Image im = read_png(f.string());
@@ -167,7 +171,8 @@ TEST(RenderViewCli, KneeRingAndBoth) {
   EXPECT_GT(differing_pixels(png[1], png[2]), 5000);
   EXPECT_GT(differing_pixels(png[0], png[2]), 5000);
   const fs::path f2 = dir / "knee80.png";
-  ASSERT_EQ(run_cli("render --theta-deg 80 --size 640x400 --view knee --knee-models 1,2 --out " + f2.string()).exit_code, 0);
+  ASSERT_EQ(
+      run_cli("render --theta-deg 80 --size 640x400 --view knee --knee-models 1,2 --out " + f2.string()).exit_code, 0);
   EXPECT_GT(differing_pixels(png[1], bytes(f2)), 2000);
   expect_bad_input("render --view side --out " + (dir / "x.png").string(), {"--view", "side", "knee, ring, both"});
   expect_bad_input("render --view knee --knee-models 5 --out " + (dir / "x.png").string(), {"--knee-models", "5"});
@@ -183,7 +188,8 @@ TEST(RenderViewCli, DarkBackgroundAndScale) {
   auto dark = [](const std::array<int, 3>& c) { return c[0] < 60 && c[1] < 60 && c[2] < 60; };
   auto light = [](const std::array<int, 3>& c) { return c[0] > 170 && c[1] > 170 && c[2] > 170; };
   const fs::path f = dir / "knee_dark.png";
-  const ProcessResult r = run_cli("render --view knee --theta-deg 60 --size 640x400 --background dark --out " + f.string());
+  const ProcessResult r =
+      run_cli("render --view knee --theta-deg 60 --size 640x400 --background dark --out " + f.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Image im = read_png(f.string());
   ASSERT_EQ(im.width, 640);
@@ -191,8 +197,10 @@ TEST(RenderViewCli, DarkBackgroundAndScale) {
     EXPECT_TRUE(dark(im.rgb(x, y))) << "corner " << x << "," << y;
   EXPECT_GT(count_pixels(im, 0, 0, 640, 400, light), 500) << "no light ink on the dark background";
   const fs::path frames = fresh("dark_frames");
-  const ProcessResult a = run_cli("animate --view both --theta-deg 0:10:10 --size 320x200 --scale 2 --background dark "
-                                  "--out " + frames.string());
+  const ProcessResult a = run_cli(
+      "animate --view both --theta-deg 0:10:10 --size 320x200 --scale 2 --background dark "
+      "--out " +
+      frames.string());
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(listing(frames).size(), 2u);
   const Image fr = read_png((frames / "frame_0001.png").string());

@@ -179,9 +179,8 @@ TEST(ChartLegend, NarrowPanelsKeepTheLegendOffTheData) {
   // Rising curves: the bottom-right corner is empty.
   fig.panels.push_back(panel("rising", [](int i, size_t n) { return 1e-4 * i * i + 1e-3 * static_cast<double>(n); }));
   // A curve that visits all four corners: no corner is empty.
-  fig.panels.push_back(panel("everywhere", [](int i, size_t n) {
-    return (i % 40 < 20 ? 1.0 : -1.0) * (n % 2 == 0 ? 1.0 : 0.5);
-  }));
+  fig.panels.push_back(
+      panel("everywhere", [](int i, size_t n) { return (i % 40 < 20 ? 1.0 : -1.0) * (n % 2 == 0 ? 1.0 : 0.5); }));
   ChartStyle style;
   style.font_scale = 0.7;
   ChartWindow cw(640, 320, fig, style);
@@ -246,10 +245,10 @@ TEST(ChartField, CellsHaveTheirSafetyColours) {
   for (size_t iy = 0; iy < f.y.size(); ++iy)
     for (size_t ix = 0; ix < f.x.size(); ++ix) {
       const double v = f.values[iy * f.x.size() + ix];
-      const int px = static_cast<int>(std::lround(l.plot[0] + (f.x[ix] - l.axes[0]) / (l.axes[1] - l.axes[0]) *
-                                                                  (l.plot[2] - l.plot[0])));
-      const int py = static_cast<int>(std::lround(l.plot[1] + (f.y[iy] - l.axes[2]) / (l.axes[3] - l.axes[2]) *
-                                                                  (l.plot[3] - l.plot[1])));
+      const int px = static_cast<int>(
+          std::lround(l.plot[0] + (f.x[ix] - l.axes[0]) / (l.axes[1] - l.axes[0]) * (l.plot[2] - l.plot[0])));
+      const int py = static_cast<int>(
+          std::lround(l.plot[1] + (f.y[iy] - l.axes[2]) / (l.axes[3] - l.axes[2]) * (l.plot[3] - l.plot[1])));
       const std::array<int, 3> got = im.rgb(px, py);
       const Rgb c = safety_rgb(v, f.target);
       const std::array<int, 3> want = std::isnan(v) ? std::array<int, 3>{150, 150, 150}

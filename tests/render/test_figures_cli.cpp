@@ -27,10 +27,14 @@ std::vector<std::string> csv_fields(const std::string& line) {
   bool quoted = false;
   for (size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
-    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
-    else if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) out.emplace_back();
-    else out.back() += c;
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+      out.back() += '"', ++i;
+    else if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      out.emplace_back();
+    else
+      out.back() += c;
   }
   return out;
 }
@@ -79,8 +83,7 @@ TEST_F(FiguresCli, WritesEveryFigureAndTheScene) {
   EXPECT_TRUE(result_.out.empty());
   EXPECT_NE(result_.err.find("fig10"), std::string::npos) << "progress goes to stderr";
   for (const char* id : kFigures) {
-    for (const char* ext : {".png", ".csv"})
-      EXPECT_TRUE(std::filesystem::exists(dir_ + "/" + id + ext)) << id << ext;
+    for (const char* ext : {".png", ".csv"}) EXPECT_TRUE(std::filesystem::exists(dir_ + "/" + id + ext)) << id << ext;
     std::ifstream csv(dir_ + "/" + id + ".csv");
     std::string header;
     std::getline(csv, header);
@@ -118,8 +121,8 @@ TEST_F(FiguresCli, EachChartHasSeriesInItsPlotAreaAndALegend) {
       const double tx = 1e-9 * (ax[1] - ax[0]), ty = 1e-9 * (ax[3] - ax[2]);
       for (const auto& q : points[k]) {
         ASSERT_TRUE(q[0] >= ax[0] - tx && q[0] <= ax[1] + tx && q[1] >= ax[2] - ty && q[1] <= ax[3] + ty)
-            << id << " panel " << k << ": (" << q[0] << ", " << q[1] << ") outside the axes [" << ax[0] << ", "
-            << ax[1] << "] x [" << ax[2] << ", " << ax[3] << "]";
+            << id << " panel " << k << ": (" << q[0] << ", " << q[1] << ") outside the axes [" << ax[0] << ", " << ax[1]
+            << "] x [" << ax[2] << ", " << ax[3] << "]";
       }
       const int x0 = static_cast<int>(b[0]) + 3, y0 = static_cast<int>(b[1]) + 3;
       const int x1 = static_cast<int>(b[2]) - 3, y1 = static_cast<int>(b[3]) - 3;
@@ -166,8 +169,8 @@ TEST_F(FiguresCli, EachChartHasSeriesInItsPlotAreaAndALegend) {
 
 TEST(FiguresCliErrors, BadOptionsExitTwo) {
   const std::string dir = test_output_dir("figures_bad");
-  for (const std::string& args : std::vector<std::string>{"--only fig99 --out " + dir, "--size 12 --out " + dir, "--out /proc/kneering-figs",
-                                 "--threads -1 --out " + dir}) {
+  for (const std::string& args : std::vector<std::string>{"--only fig99 --out " + dir, "--size 12 --out " + dir,
+                                                          "--out /proc/kneering-figs", "--threads -1 --out " + dir}) {
     const ProcessResult r = run_cli("figures " + args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_TRUE(r.out.empty()) << args;

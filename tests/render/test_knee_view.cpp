@@ -9,11 +9,11 @@
 #include <vtkActor2DCollection.h>
 #include <vtkActorCollection.h>
 #include <vtkCellArray.h>
+#include <vtkCoordinate.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkMapper.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
-#include <vtkCoordinate.h>
 #include <vtkTextActor.h>
 
 #include <cmath>
@@ -77,7 +77,8 @@ TEST(KneeView, DrawnContactAndTracesAreTheModels) {
       ASSERT_FALSE(c.empty());
       double cx = 0, cy = 0;
       for (const P& p : c) cx += p[0] / double(c.size()), cy += p[1] / double(c.size());
-      EXPECT_NEAR(cx - origin[0], m_to_mm(k.contact), 1e-4) << to_string(m) << " " << deg;  // vtkPoints hold floats: ~1e-5 mm at 200 mm
+      EXPECT_NEAR(cx - origin[0], m_to_mm(k.contact), 1e-4)
+          << to_string(m) << " " << deg;  // vtkPoints hold floats: ~1e-5 mm at 200 mm
       EXPECT_NEAR(cy, 0.0, 1e-4);
       // Trace on the condyle: length s_roll, ending at C. Chord error of 240
       // segments < s_roll (theta/240)^2 / 24 < 2e-4 mm.
@@ -139,7 +140,8 @@ void expect_labels_clear(KneeView& view, const std::string& what) {
     bb[0] += at[0], bb[1] += at[0], bb[2] += at[1], bb[3] += at[1];
     boxes.push_back({bb[0], bb[1], bb[2], bb[3]});
     names.push_back(t->GetInput());
-    if (std::getenv("KV_DEBUG")) std::cout << names.back() << ": " << bb[0] << " " << bb[1] << " " << bb[2] << " " << bb[3] << "\n";
+    if (std::getenv("KV_DEBUG"))
+      std::cout << names.back() << ": " << bb[0] << " " << bb[1] << " " << bb[2] << " " << bb[3] << "\n";
     EXPECT_GE(bb[0], 0) << what << ": " << names.back();
     EXPECT_GE(bb[2], 0) << what << ": " << names.back();
     EXPECT_LE(bb[1], size[0]) << what << ": " << names.back();
@@ -220,7 +222,7 @@ TEST(KneeView, ImagesDifferAlongTheta) {
   view.update({KneeGeometry{}, {KneeModel::Pin, KneeModel::RollingSliding}, deg_to_rad(31), 1.57, ""});
   const auto b2 = render(view, 800, 500);
   EXPECT_GT(test::differing_pixels(a, b), 200);  // one degree moves the femur and the traces visibly
-  EXPECT_EQ(test::differing_pixels(b, b2), 0);    // and the same state draws the same image
+  EXPECT_EQ(test::differing_pixels(b, b2), 0);   // and the same state draws the same image
 }
 
 TEST(KneeView, RefusesBadInput) {

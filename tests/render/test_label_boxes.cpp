@@ -79,8 +79,8 @@ TEST(LabelBoxesJson, RoundTrip) {
     EXPECT_EQ(out[i].layer, in[i].layer);
     EXPECT_EQ(out[i].clipped, in[i].clipped);
   }
-  for (auto l : {state::LabelLayer::Scene, state::LabelLayer::Knee, state::LabelLayer::Chart, state::LabelLayer::Overlay,
-                 state::LabelLayer::Widget})
+  for (auto l : {state::LabelLayer::Scene, state::LabelLayer::Knee, state::LabelLayer::Chart,
+                 state::LabelLayer::Overlay, state::LabelLayer::Widget})
     EXPECT_EQ(state::parse_label_boxes(state::label_boxes_json({{"x", 0, 0, 1, 1, l, false}})).at(0).layer, l);
   EXPECT_ANY_THROW(state::parse_label_boxes("{\"labels\": [{\"text\": \"x\"}]}"));
   EXPECT_ANY_THROW(state::parse_label_boxes(
@@ -145,8 +145,8 @@ TEST(LabelBoxes, RenderCamerasColourFieldAndDarkBackground) {
 TEST(LabelBoxes, BadPathExitsTwoAndWritesNothing) {
   const std::string png = test_output_dir("label_boxes") + "/bad.png";
   fs::remove(png);
-  const ProcessResult r = run_cli("render --view knee --size 320x200 --out " + png +
-                                  " --label-boxes /nonexistent-dir/boxes.json");
+  const ProcessResult r =
+      run_cli("render --view knee --size 320x200 --out " + png + " --label-boxes /nonexistent-dir/boxes.json");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("--label-boxes"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(png));

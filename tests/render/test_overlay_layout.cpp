@@ -57,7 +57,8 @@ TEST(OverlayLayout, CalfFootLabelClearsTheColourBarInNarrowViews) {
                    double(h - std::min(p0[1], p1[1]))};
       const auto boxes = scene.label_boxes();
       const auto calf = std::find_if(boxes.begin(), boxes.end(), [](const state::LabelBox& b) {
-        return b.layer == state::LabelLayer::Scene && (b.text.rfind("calf foot", 0) == 0 || b.text.rfind("X_e", 0) == 0);
+        return b.layer == state::LabelLayer::Scene &&
+               (b.text.rfind("calf foot", 0) == 0 || b.text.rfind("X_e", 0) == 0);
       });
       // Drawn (the label or its short form) clear of the bar, or not drawn
       // at all when the narrow view has no room left for it.

@@ -23,8 +23,13 @@ namespace {
 
 namespace fs = std::filesystem;
 const char* kDesign = "--theta-deg 0:120:10 --knee bio --h-mm 0.6";
-const char* kSections[] = {"1. Design and verdict", "2. Strength", "3. Fatigue", "4. Sensor", "5. Wearer",
-                           "6. 3D scene and knee view", "7. Validity, 3D check, population and tolerances",
+const char* kSections[] = {"1. Design and verdict",
+                           "2. Strength",
+                           "3. Fatigue",
+                           "4. Sensor",
+                           "5. Wearer",
+                           "6. 3D scene and knee view",
+                           "7. Validity, 3D check, population and tolerances",
                            "8. Reproducibility"};
 
 std::string slurp(const std::string& path) {
@@ -50,7 +55,8 @@ std::vector<std::string> tokens(const std::string& line) {
   const size_t dot = mantissa.find('.');
   const int decimals = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
   const int exponent = printed.find_first_of("eE") == std::string::npos
-                           ? 0 : std::atoi(printed.c_str() + printed.find_first_of("eE") + 1);
+                           ? 0
+                           : std::atoi(printed.c_str() + printed.find_first_of("eE") + 1);
   const double half_unit = 0.5 * std::pow(10.0, exponent - decimals) * (1 + 1e-9);
   if (std::abs(p - value) <= half_unit) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "printed " << printed << ", assess " << value;
@@ -73,7 +79,8 @@ class ReportCli : public ::testing::Test {
   }
   static std::string page_text(int page) {
     return run_process("pdftotext -layout -f " + std::to_string(page) + " -l " + std::to_string(page) + " " + pdf_ +
-                       " -").out;
+                       " -")
+        .out;
   }
   static std::string dir_, pdf_;
   static ProcessResult report_, assess_, text_, info_;
@@ -187,8 +194,8 @@ TEST_F(ReportCli, FiguresRasterizeWithInkWhereThePngsHaveIt) {
     auto px = [&](int k) { return std::to_string(static_cast<long>(std::lround(box[k].get<double>() * dpi / 72))); };
     const std::string base = dir_ + "/" + id + "_page";
     const ProcessResult r = run_process("pdftoppm -png -singlefile -r " + std::to_string(dpi) + " -f " +
-                                        f["page"].dump() + " -l " + f["page"].dump() + " -x " + px(0) + " -y " +
-                                        px(1) + " -W " + px(2) + " -H " + px(3) + " " + pdf_ + " " + base);
+                                        f["page"].dump() + " -l " + f["page"].dump() + " -x " + px(0) + " -y " + px(1) +
+                                        " -W " + px(2) + " -H " + px(3) + " " + pdf_ + " " + base);
     ASSERT_EQ(r.exit_code, 0) << r.err << " (pdftoppm: poppler-utils)";
     const Image page = read_png(base + ".png");
     ASSERT_GT(page.width, 0) << id;
@@ -219,8 +226,8 @@ TEST(ReportCliInput, MotionAddsTheWearerOverTime) {
     m << "t_s,theta_deg\n";
     for (int i = 0; i <= 100; ++i) m << 0.01 * i << "," << 30 + 25 * std::sin(2 * 3.14159265358979 * 0.01 * i) << "\n";
   }
-  const ProcessResult r = run_cli("report --theta-deg 0:60:20 --motion " + csv + " --out " + pdf + " --keep-figures " +
-                                  dir + "/fig");
+  const ProcessResult r =
+      run_cli("report --theta-deg 0:60:20 --motion " + csv + " --out " + pdf + " --keep-figures " + dir + "/fig");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = run_process("pdftotext -layout " + pdf + " -").out;
   EXPECT_NE(text.find("Over the motion"), std::string::npos);

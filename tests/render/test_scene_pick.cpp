@@ -14,9 +14,9 @@
 #include <string>
 
 #include "kneering/common/errors.hpp"
+#include "kneering/common/units.hpp"
 #include "kneering/ring/ring.hpp"
 #include "kneering/scene/scene.hpp"
-#include "kneering/common/units.hpp"
 #include "osmesa_context.hpp"
 #include "png_image.hpp"
 
@@ -116,8 +116,10 @@ TEST(SceneUpdate, InPlaceUpdateDrawsWhatAFreshSceneDraws) {
     const long differing = test::differing_pixels(got, want);
     if (differing > 40) {
       const std::string base = std::string(KNEERING_TEST_OUT) + "/scene_update_step" + std::to_string(k);
-      std::ofstream(base + "_updated.png", std::ios::binary).write(reinterpret_cast<const char*>(got.data()), static_cast<std::streamsize>(got.size()));
-      std::ofstream(base + "_fresh.png", std::ios::binary).write(reinterpret_cast<const char*>(want.data()), static_cast<std::streamsize>(want.size()));
+      std::ofstream(base + "_updated.png", std::ios::binary)
+          .write(reinterpret_cast<const char*>(got.data()), static_cast<std::streamsize>(got.size()));
+      std::ofstream(base + "_fresh.png", std::ios::binary)
+          .write(reinterpret_cast<const char*>(want.data()), static_cast<std::streamsize>(want.size()));
       ADD_FAILURE() << "step " << k << ": the updated scene differs from a fresh one in " << differing
                     << " pixels: " << base << "_{updated,fresh}.png";
     }

@@ -53,13 +53,13 @@ class VectorCli : public ::testing::Test {
     for (const auto& e : fs::directory_iterator(dir_)) fs::remove_all(e.path());
     for (const char* f : {"png", "pdf", "svg"}) {
       const std::string out = dir_ + "/" + f;
-      results_.push_back(run_cli(std::string("figures --only fig3,fig10 --size 1200x750 --layout --format ") + f +
-                                 " --out " + out));
+      results_.push_back(
+          run_cli(std::string("figures --only fig3,fig10 --size 1200x750 --layout --format ") + f + " --out " + out));
     }
     for (const char* id : kIds) {
       const std::string base = dir_ + "/" + id;
-      raster_.push_back(run_process("pdftoppm -r 72 -png -singlefile " + dir_ + "/pdf/" + id + ".pdf " + base +
-                                    "_pdf"));
+      raster_.push_back(
+          run_process("pdftoppm -r 72 -png -singlefile " + dir_ + "/pdf/" + id + ".pdf " + base + "_pdf"));
       raster_.push_back(run_process("rsvg-convert -o " + base + "_svg.png " + dir_ + "/svg/" + id + ".svg"));
     }
   }
@@ -72,8 +72,9 @@ std::vector<ProcessResult> VectorCli::results_, VectorCli::raster_;
 TEST_F(VectorCli, WritesPdfAndSvgThatTheRasterizersRead) {
   for (const auto& r : results_) ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const auto& r : raster_)
-    ASSERT_EQ(r.exit_code, 0) << r.err << " (pdftoppm: poppler-utils, rsvg-convert: librsvg2-bin; "
-                                           "scripts/install-deps.sh)";
+    ASSERT_EQ(r.exit_code, 0) << r.err
+                              << " (pdftoppm: poppler-utils, rsvg-convert: librsvg2-bin; "
+                                 "scripts/install-deps.sh)";
   for (const char* id : kIds) {
     EXPECT_EQ(slurp(dir_ + "/pdf/" + id + ".pdf").rfind("%PDF-", 0), 0u) << id;
     EXPECT_NE(slurp(dir_ + "/svg/" + id + ".svg").find("<svg"), std::string::npos) << id;
@@ -226,9 +227,8 @@ TEST(ImageOptions, TransparentAndDarkBackgrounds) {
     for (const auto& [x, y] : {std::pair{0, 0}, {d.width - 1, 0}, {0, d.height - 1}, {d.width - 1, d.height - 1}})
       EXPECT_LT(lum(d.rgb(x, y)), 50) << "dark corner " << x << "," << y;
     // Light text: the top 8 % (the figure title, the overlay's first lines) has light, grey pixels.
-    const int light = count_pixels(d, 0, d.height - d.height / 12, d.width, d.height, [](const std::array<int, 3>& c) {
-      return lum(c) > 170 && !is_coloured(c);
-    });
+    const int light = count_pixels(d, 0, d.height - d.height / 12, d.width, d.height,
+                                   [](const std::array<int, 3>& c) { return lum(c) > 170 && !is_coloured(c); });
     EXPECT_GT(light, 60);  // at 800 x 500 the text is ~9 px high: a short line has ~100 such pixels
   }
 }

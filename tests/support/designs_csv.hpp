@@ -35,8 +35,10 @@ inline DesignsCsv read_designs(const std::filesystem::path& file) {
   for (std::string line; std::getline(in, line);) {
     if (d.first_line.empty()) d.first_line = line;
     if (line.empty() || line[0] == '#') continue;
-    if (header) d.columns = csv_cells(line), header = false;
-    else d.rows.push_back(csv_cells(line));
+    if (header)
+      d.columns = csv_cells(line), header = false;
+    else
+      d.rows.push_back(csv_cells(line));
   }
   return d;
 }

@@ -1,29 +1,31 @@
 # kneering_scene (owned by the rendering work): the VTK scene of the ring on
 # the knee and the VTK charts of FigureData. VTK only, no Qt; the public
 # headers include no VTK header (docs/RENDERING.md).
+# src/ by subject: scene/ (the 3D scene and VTK helpers), charts/ (VTK charts, the
+# vector path), knee/ (the knee close-up), labels/ (placement, overlay, text).
 add_library(kneering_scene STATIC
-  src/names.cpp
-  src/vtk_helpers.cpp
-  src/color_field.cpp
-  src/ring_actors.cpp
-  src/knee_actors.cpp
-  src/overlay.cpp
-  src/scene.cpp
-  src/chart_panel.cpp
-  src/field_plot.cpp
-  src/charts.cpp
-  src/label_placement.cpp
-  src/scene_labels.cpp
-  src/unicode_text.cpp
-  src/knee_drawing.cpp
-  src/knee_view.cpp
-  src/cairo_device.cpp
-  src/vector_export.cpp
-  src/image_style.cpp
+  src/scene/names.cpp
+  src/scene/vtk_helpers.cpp
+  src/charts/color_field.cpp
+  src/scene/ring_actors.cpp
+  src/knee/knee_actors.cpp
+  src/labels/overlay.cpp
+  src/scene/scene.cpp
+  src/charts/chart_panel.cpp
+  src/charts/field_plot.cpp
+  src/charts/charts.cpp
+  src/labels/label_placement.cpp
+  src/labels/scene_labels.cpp
+  src/labels/unicode_text.cpp
+  src/knee/knee_drawing.cpp
+  src/knee/knee_view.cpp
+  src/charts/cairo_device.cpp
+  src/charts/vector_export.cpp
+  src/scene/image_style.cpp
 )
 add_library(kneering::scene ALIAS kneering_scene)
 target_include_directories(kneering_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/src/charts ${CMAKE_CURRENT_SOURCE_DIR}/src/knee ${CMAKE_CURRENT_SOURCE_DIR}/src/labels ${CMAKE_CURRENT_SOURCE_DIR}/src/scene)
 # cairo (libcairo2-dev) writes the vector figures (PDF, SVG): docs/LIBRARIES.md.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)

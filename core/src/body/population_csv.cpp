@@ -12,8 +12,8 @@ namespace kneering {
 namespace {
 
 enum Column { kSubject, kHeight, kMass, kKneeScale, kMotion, kFlexionSign, kColumns };
-constexpr std::array<std::string_view, kColumns> kNames{"subject", "height_m", "body_mass_kg",
-                                                        "knee_scale", "motion", "flexion_sign"};
+constexpr std::array<std::string_view, kColumns> kNames{"subject",    "height_m", "body_mass_kg",
+                                                        "knee_scale", "motion",   "flexion_sign"};
 
 std::string_view trim(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
@@ -79,7 +79,8 @@ PopulationEntry parse_row(const std::vector<std::string_view>& cells, const std:
   if (!cell(kMotion).empty()) e.motion = std::string(cell(kMotion));
   if (!cell(kFlexionSign).empty()) {
     const double s = cell_number(cell(kFlexionSign), here(kFlexionSign), -1, 1, "");
-    if (s != 1 && s != -1) throw InvalidInput(here(kFlexionSign) + ": '" + shown(cell(kFlexionSign)) + "' is not 1 or -1");
+    if (s != 1 && s != -1)
+      throw InvalidInput(here(kFlexionSign) + ": '" + shown(cell(kFlexionSign)) + "' is not 1 or -1");
     if (!e.motion) throw InvalidInput(here(kFlexionSign) + ": a flexion_sign needs a motion");
     e.flexion_sign = static_cast<int>(s);
   }
@@ -115,8 +116,8 @@ std::vector<PopulationEntry> parse_population_csv(std::string_view text, const s
     PopulationEntry e = parse_row(cells, col, at);
     e.line = n;
     if (!names.insert(e.subject.name).second)
-      throw InvalidInput(at + " column " + std::to_string(col[kSubject] + 1) + " (subject): '" +
-                         shown(e.subject.name) + "' repeated");
+      throw InvalidInput(at + " column " + std::to_string(col[kSubject] + 1) + " (subject): '" + shown(e.subject.name) +
+                         "' repeated");
     if (static_cast<int>(out.size()) >= kMaxPopulationSubjects)
       throw InvalidInput(at + ": more than " + std::to_string(kMaxPopulationSubjects) + " subjects");
     out.push_back(std::move(e));

@@ -11,8 +11,7 @@ std::string format_number(double value) {
   return buf;
 }
 
-void require_in_range(const std::string& name, double value, double lo, double hi,
-                      const std::string& unit) {
+void require_in_range(const std::string& name, double value, double lo, double hi, const std::string& unit) {
   if (std::isfinite(value) && value >= lo && value <= hi) return;
   // Built by append: GCC 12 warns (-Wrestrict, a known false positive) on chained operator+.
   std::string msg = name;

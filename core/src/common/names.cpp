@@ -25,15 +25,12 @@ std::string_view name_of(E e, const std::pair<const char*, E> (&table)[N]) {
   return "?";
 }
 
-const std::pair<const char*, KneeModel> kModels[] = {{"pin", KneeModel::Pin},
-                                                     {"1", KneeModel::TwoCircles},
-                                                     {"2", KneeModel::Rolling},
-                                                     {"3", KneeModel::RollingSliding}};
+const std::pair<const char*, KneeModel> kModels[] = {
+    {"pin", KneeModel::Pin}, {"1", KneeModel::TwoCircles}, {"2", KneeModel::Rolling}, {"3", KneeModel::RollingSliding}};
 const std::pair<const char*, KneeJoint> kJoints[] = {{"pin", KneeJoint::Pin}, {"bio", KneeJoint::Bio}};
 const std::pair<const char*, Offsets> kOffsets[] = {
     {"paper", Offsets::Paper}, {"kinematic", Offsets::Kinematic}, {"none", Offsets::None}};
-const std::pair<const char*, Torsion> kTorsion[] = {{"saint-venant", Torsion::SaintVenant},
-                                                    {"polar", Torsion::Polar}};
+const std::pair<const char*, Torsion> kTorsion[] = {{"saint-venant", Torsion::SaintVenant}, {"polar", Torsion::Polar}};
 const std::pair<const char*, Formulation> kFormulations[] = {{"paper", Formulation::Paper},
                                                              {"quaternion", Formulation::Quaternion}};
 }  // namespace

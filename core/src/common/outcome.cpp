@@ -6,11 +6,16 @@ namespace kneering {
 
 std::string_view to_string(SolveOutcome outcome) {
   switch (outcome) {
-    case SolveOutcome::NotSolved: return "not solved";
-    case SolveOutcome::Solved: return "ok";
-    case SolveOutcome::NotConverged: return "not converged";
-    case SolveOutcome::InvalidInput: return "invalid";
-    case SolveOutcome::Cancelled: return "cancelled";
+    case SolveOutcome::NotSolved:
+      return "not solved";
+    case SolveOutcome::Solved:
+      return "ok";
+    case SolveOutcome::NotConverged:
+      return "not converged";
+    case SolveOutcome::InvalidInput:
+      return "invalid";
+    case SolveOutcome::Cancelled:
+      return "cancelled";
   }
   return "not solved";
 }

@@ -22,16 +22,16 @@ std::span<const Material> standard_materials() { return kMaterials; }
 Material material_by_name(std::string_view name) {
   for (const Material& m : kMaterials)
     if (m.name == name) return m;
-  throw InvalidInput("material '" + std::string(name) +
-                     "' is unknown (allowed: steel, titanium, aluminum, delrin, or custom E, nu, density and strengths)");
+  throw InvalidInput(
+      "material '" + std::string(name) +
+      "' is unknown (allowed: steel, titanium, aluminum, delrin, or custom E, nu, density and strengths)");
 }
 
 void Material::validate() const {
   require_in_range("E", E * 1e-9, 1e-6, 1e4, "GPa");
   // Open interval: a stable isotropic material has positive shear and bulk
   // moduli, i.e. -1 < nu < 1/2 (the negated test also refuses NaN).
-  if (!(nu > -1.0 && nu < 0.5))
-    throw InvalidInput("nu = " + format_number(nu) + " is out of range (-1, 0.5)");
+  if (!(nu > -1.0 && nu < 0.5)) throw InvalidInput("nu = " + format_number(nu) + " is out of range (-1, 0.5)");
   require_in_range("density", density, 0, 1e5, "kg/m^3");
   require_in_range("ultimate strength", ultimate * 1e-6, 1e-6, 1e5, "MPa");
   // MODEL.md §8: yield and endurance at most the ultimate strength.

@@ -30,10 +30,18 @@ size_t utf8_length(std::string_view s, size_t i) {
   if (c < 0x80) return 1;
   size_t n = 0;
   unsigned char lo = 0x80, hi = 0xBF;
-  if (c >= 0xC2 && c <= 0xDF) n = 2;
-  else if (c >= 0xE0 && c <= 0xEF) { n = 3; if (c == 0xE0) lo = 0xA0; if (c == 0xED) hi = 0x9F; }
-  else if (c >= 0xF0 && c <= 0xF4) { n = 4; if (c == 0xF0) lo = 0x90; if (c == 0xF4) hi = 0x8F; }
-  else return 0;
+  if (c >= 0xC2 && c <= 0xDF)
+    n = 2;
+  else if (c >= 0xE0 && c <= 0xEF) {
+    n = 3;
+    if (c == 0xE0) lo = 0xA0;
+    if (c == 0xED) hi = 0x9F;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    n = 4;
+    if (c == 0xF0) lo = 0x90;
+    if (c == 0xF4) hi = 0x8F;
+  } else
+    return 0;
   if (i + n > s.size()) return 0;
   if (b(i + 1) < lo || b(i + 1) > hi) return 0;
   for (size_t k = 2; k < n; ++k)
@@ -50,7 +58,8 @@ void require_text(std::string_view text, const std::string& label, const std::st
       throw InvalidInput(prefix(label, path) + "not a text file (control byte " + hex_byte(c) + " at offset " +
                          std::to_string(i) + ")");
     if (c == 0x7F)
-      throw InvalidInput(prefix(label, path) + "not a text file (control byte 0x7F at offset " + std::to_string(i) + ")");
+      throw InvalidInput(prefix(label, path) + "not a text file (control byte 0x7F at offset " + std::to_string(i) +
+                         ")");
     const size_t n = utf8_length(text, i);
     if (n == 0)
       throw InvalidInput(prefix(label, path) + "not UTF-8 text (byte " + hex_byte(c) + " at offset " +

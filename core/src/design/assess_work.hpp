@@ -9,8 +9,9 @@ namespace kneering::detail {
 
 struct AssessWork {
   RingDesign design;
-  std::vector<RingSolution> main;          // at each theta of the grid (with tangents in Tangent mode)
-  std::vector<RingSolution> plus, minus;   // CentralDifference: at theta + step, theta - step (or -2 step, -step at the end)
+  std::vector<RingSolution> main;  // at each theta of the grid (with tangents in Tangent mode)
+  std::vector<RingSolution> plus,
+      minus;  // CentralDifference: at theta + step, theta - step (or -2 step, -step at the end)
 };
 
 // assess_design on an existing model. neighbour: the work of a nearby design

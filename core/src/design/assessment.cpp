@@ -5,29 +5,32 @@
 #include <cmath>
 #include <limits>
 
+#include "design/assess_work.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
 #include "kneering/rod/section_stress.hpp"
-#include "design/assess_work.hpp"
 
 namespace kneering {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kDeadZoneDeg = 1.0;           // §8: dead zone where delta theta > 1 deg
-constexpr double kSlenderRatio = 10.0;         // §8: warn below R/b = 10
-constexpr double kStrainLimit = 0.01;          // §8: warn above 1 % strain
-constexpr double kTorsionCheckedAspect = 10.0; // tests/core/test_section_stress: Timoshenko's table b/h 1..10
+constexpr double kDeadZoneDeg = 1.0;            // §8: dead zone where delta theta > 1 deg
+constexpr double kSlenderRatio = 10.0;          // §8: warn below R/b = 10
+constexpr double kStrainLimit = 0.01;           // §8: warn above 1 % strain
+constexpr double kTorsionCheckedAspect = 10.0;  // tests/core/test_section_stress: Timoshenko's table b/h 1..10
 
 std::string deg_text(double rad) { return format_number(rad_to_deg(rad)); }
 }  // namespace
 
 std::string_view to_string(Verdict v) {
   switch (v) {
-    case Verdict::Pass: return "pass";
-    case Verdict::Marginal: return "marginal";
-    case Verdict::Fail: return "fail";
+    case Verdict::Pass:
+      return "pass";
+    case Verdict::Marginal:
+      return "marginal";
+    case Verdict::Fail:
+      return "fail";
   }
   return "fail";
 }
@@ -113,8 +116,10 @@ void summarize_assessment(DesignAssessment& a) {
       a.yield_safety_factor = r.yield_safety_factor;
       a.theta_at_min_yield_sf = r.theta;
     }
-    if (r.yield_safety_factor >= target) a.theta_max_safe = r.theta;  // rows increase in theta
-    else a.safe_everywhere = false;
+    if (r.yield_safety_factor >= target)
+      a.theta_max_safe = r.theta;  // rows increase in theta
+    else
+      a.safe_everywhere = false;
     const double sens = std::abs(r.dXe_dtheta);
     if (sens < a.min_sensitivity) {
       a.min_sensitivity = sens;
@@ -123,8 +128,10 @@ void summarize_assessment(DesignAssessment& a) {
     const bool dead = !(r.angle_resolution <= deg_to_rad(kDeadZoneDeg));
     a.dead_zone_rows += dead;
     if (in_dead_zone) {
-      if (dead) a.dead_zone_end = r.theta;
-      else in_dead_zone = false;
+      if (dead)
+        a.dead_zone_end = r.theta;
+      else
+        in_dead_zone = false;
     }
     a.Xe_min = std::min(a.Xe_min, r.Xe);
     a.Xe_max = std::max(a.Xe_max, r.Xe);
@@ -167,9 +174,10 @@ void assessment_verdict(DesignAssessment& a) {
   a.criteria.push_back({"strength", a.yield_safety_factor, verdict_for(a.yield_safety_factor, target), true,
                         "n_y = sigma_y / peak von Mises bound sqrt(sigma^2 + 3 tau^2) over the ring, minimum over "
                         "the theta range; pass n >= target, marginal 1 <= n < target, fail n < 1"});
-  a.criteria.push_back({"fatigue", a.fatigue_safety_factor, verdict_for(a.fatigue_safety_factor, target), true,
-                        "n_f of the worst rainflow cycle (ASTM E1049) of the peak von Mises stress over the flexion "
-                        "cycle theta_min -> theta_max -> theta_min, Goodman: sigma_a/sigma_e + sigma_m/sigma_u = 1/n_f"});
+  a.criteria.push_back(
+      {"fatigue", a.fatigue_safety_factor, verdict_for(a.fatigue_safety_factor, target), true,
+       "n_f of the worst rainflow cycle (ASTM E1049) of the peak von Mises stress over the flexion "
+       "cycle theta_min -> theta_max -> theta_min, Goodman: sigma_a/sigma_e + sigma_m/sigma_u = 1/n_f"});
   a.criteria.push_back({"sensor", a.min_sensitivity, a.monotonic ? Verdict::Pass : Verdict::Fail, true,
                         "X_e(theta) must be strictly monotonic (else fail); value: smallest |dX_e/dtheta|; angle "
                         "resolution = sensor resolution / |dX_e/dtheta|, dead zone where it exceeds 1 deg"});
@@ -252,8 +260,8 @@ namespace {
 // (an h or R neighbour differs only in the axial stiffness 12 R^2 / b^2).
 bool is_far_neighbour(const RingDesign& neighbour, const RingDesign& design) {
   const double aspect = design.b / design.h;
-  return std::abs(neighbour.b / neighbour.h - aspect) > 1e-9 * aspect ||
-         neighbour.material.nu != design.material.nu || neighbour.torsion != design.torsion;
+  return std::abs(neighbour.b / neighbour.h - aspect) > 1e-9 * aspect || neighbour.material.nu != design.material.nu ||
+         neighbour.torsion != design.torsion;
 }
 
 std::string not_converged_at(double theta, const ShootingSummary& summary, const std::string& what = {}) {
@@ -267,8 +275,8 @@ SolveStatus solve_angles(const RingModel& model, const std::vector<double>& thet
                          const AssessWork* neighbour, bool far, const AssessProgress& progress, AssessWork& work) {
   const int steps = 2 * static_cast<int>(thetas.size());  // the angles, then the rows
   if (!neighbour && !with_tangents) {
-    work.main = model.sweep(thetas, progress ? SweepProgress([&](int done, int) { return progress(done, steps); })
-                                             : SweepProgress{});
+    work.main = model.sweep(
+        thetas, progress ? SweepProgress([&](int done, int) { return progress(done, steps); }) : SweepProgress{});
   } else {
     for (size_t i = 0; i < thetas.size(); ++i) {
       RingSolution guess;

@@ -58,8 +58,8 @@ void cell_segments(Crossings& c, size_t ix, size_t iy, std::vector<Segment>& out
   // Edges counter-clockwise: bottom, right, top, left; each with its ends in grid order.
   const size_t edge[4] = {c.edges.horizontal(ix, iy), c.edges.vertical(ix + 1, iy), c.edges.horizontal(ix, iy + 1),
                           c.edges.vertical(ix, iy)};
-  const size_t ends[4][4] = {{ix, iy, ix + 1, iy}, {ix + 1, iy, ix + 1, iy + 1}, {ix, iy + 1, ix + 1, iy + 1},
-                             {ix, iy, ix, iy + 1}};
+  const size_t ends[4][4] = {
+      {ix, iy, ix + 1, iy}, {ix + 1, iy, ix + 1, iy + 1}, {ix, iy + 1, ix + 1, iy + 1}, {ix, iy, ix, iy + 1}};
   std::vector<size_t> crossed;
   for (int k = 0; k < 4; ++k) {
     if ((v[k] < 0) == (v[(k + 1) % 4] < 0)) continue;
@@ -69,8 +69,10 @@ void cell_segments(Crossings& c, size_t ix, size_t iy, std::vector<Segment>& out
   if (crossed.size() == 2) out.push_back({crossed[0], crossed[1]});
   if (crossed.size() == 4) {  // saddle: the centre (mean of the corners) decides which corners connect
     const bool centre_below = v[0] + v[1] + v[2] + v[3] < 0;
-    if (centre_below == (v[0] < 0)) out.push_back({edge[0], edge[1]}), out.push_back({edge[2], edge[3]});
-    else out.push_back({edge[1], edge[2]}), out.push_back({edge[3], edge[0]});
+    if (centre_below == (v[0] < 0))
+      out.push_back({edge[0], edge[1]}), out.push_back({edge[2], edge[3]});
+    else
+      out.push_back({edge[1], edge[2]}), out.push_back({edge[3], edge[0]});
   }
 }
 

@@ -189,9 +189,11 @@ Chain snake(const std::vector<RingDesign>& designs, const std::vector<size_t>& g
   for (size_t k = 0; k < group.size();) {
     size_t e = k;
     while (e < group.size() && same(aspect_of(designs[group[e]]), aspect_of(designs[group[k]]))) ++e;
-    if (up) out.insert(out.end(), group.begin() + static_cast<long>(k), group.begin() + static_cast<long>(e));
-    else out.insert(out.end(), group.rbegin() + static_cast<long>(group.size() - e),
-                    group.rbegin() + static_cast<long>(group.size() - k));
+    if (up)
+      out.insert(out.end(), group.begin() + static_cast<long>(k), group.begin() + static_cast<long>(e));
+    else
+      out.insert(out.end(), group.rbegin() + static_cast<long>(group.size() - e),
+                 group.rbegin() + static_cast<long>(group.size() - k));
     up = !up;
     k = e;
   }
@@ -214,8 +216,10 @@ std::vector<Chain> continuation_chains(const std::vector<RingDesign>& designs, c
       return x.material.E == y.material.E && x.material.nu == y.material.nu && same(x.R, y.R);
     };
     auto g = std::find_if(groups.begin(), groups.end(), fits);
-    if (g == groups.end()) groups.push_back({r});
-    else g->push_back(r);
+    if (g == groups.end())
+      groups.push_back({r});
+    else
+      g->push_back(r);
   }
   for (const auto& g : groups) chains.push_back(snake(designs, g));
   return chains;
@@ -389,8 +393,8 @@ ExploreResult explore_design_space(const DesignGrid& grid, const ExploreOptions&
   const std::vector<RingDesign> designs = ring_designs(outcomes, o.base);
   const ScalingPlan plan = plan_scalings(designs, outcomes, o.scaling);
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const std::vector<Chain> mine = slice_chains(continuation_chains(designs, plan.representatives, o.continuation),
-                                               o.slice);
+  const std::vector<Chain> mine =
+      slice_chains(continuation_chains(designs, plan.representatives, o.continuation), o.slice);
   const std::vector<bool> members = slice_members(mine, plan, outcomes, o.slice);
 
   std::vector<DesignAssessment> results(designs.size());

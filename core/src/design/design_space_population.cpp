@@ -67,8 +67,8 @@ void redo_pareto(ExploreResult& r) {
   std::unique_ptr<bool[]> eligible(new bool[n]);
   for (size_t i = 0; i < n; ++i) {
     const DesignOutcome& d = r.designs[i];
-    eligible[i] = d.status == "ok" && d.assessment.verdict == Verdict::Pass;
-    if (d.status != "ok") continue;
+    eligible[i] = d.status.ok() && d.assessment.verdict == Verdict::Pass;
+    if (!d.status.ok()) continue;
     burden[i] = d.assessment.max_d_tau_a;
     res[i] = d.angle_resolution_30;
   }
@@ -89,9 +89,8 @@ PopulationExploreResult explore_population(const DesignGrid& grid, const Explore
     ExploreOptions o = options;
     o.base.knee_geometry = subject_knee(options.base.knee_geometry, subjects[k]);
     o.assess.body = subject_body(options.assess.body, subjects[k]);
-    runs.push_back(explore_design_space(grid, o, [&](int done, int total) {
-      return !progress || progress(static_cast<int>(k), done, total);
-    }));
+    runs.push_back(explore_design_space(
+        grid, o, [&](int done, int total) { return !progress || progress(static_cast<int>(k), done, total); }));
     if (runs.back().cancelled) {
       out.cancelled = out.worst.cancelled = true;
       return out;
@@ -106,9 +105,9 @@ PopulationExploreResult explore_population(const DesignGrid& grid, const Explore
     size_t gov = 0;
     for (size_t k = 0; k < runs.size(); ++k) {
       const DesignOutcome& e = runs[k].designs[i];
-      if (e.status != "ok") {  // the first subject a design fails for names it
+      if (!e.status.ok()) {  // the first subject a design fails for names it
         d = e;
-        d.status = "subject '" + subjects[k].name + "': " + e.status;
+        d.status.message = "subject '" + subjects[k].name + "': " + e.status.message;
         cases.clear();
         break;
       }

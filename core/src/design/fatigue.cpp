@@ -10,8 +10,7 @@ namespace kneering {
 std::vector<int> reversal_indices(std::span<const double> h) {
   for (size_t i = 0; i < h.size(); ++i)
     if (!std::isfinite(h[i]))
-      throw InvalidInput("stress history: value " + std::to_string(i) + " = " + format_number(h[i]) +
-                         " is not finite");
+      throw InvalidInput("stress history: value " + std::to_string(i) + " = " + format_number(h[i]) + " is not finite");
   std::vector<int> idx;  // samples with plateaus collapsed to their first sample
   for (size_t i = 0; i < h.size(); ++i)
     if (idx.empty() || h[i] != h[idx.back()]) idx.push_back(static_cast<int>(i));
@@ -35,7 +34,7 @@ std::vector<RainflowCycle> rainflow_count(std::span<const double> h) {
   };
   std::vector<int> stack;  // indices into h; stack[0] is S
   for (int p : rev) {
-    stack.push_back(p);  // step 1: the next peak or valley
+    stack.push_back(p);          // step 1: the next peak or valley
     while (stack.size() >= 3) {  // step 2
       const size_t n = stack.size();
       const double X = std::abs(h[stack[n - 1]] - h[stack[n - 2]]);
@@ -44,7 +43,7 @@ std::vector<RainflowCycle> rainflow_count(std::span<const double> h) {
       if (n == 3) {      // step 5: Y contains S: half cycle, S moves to Y's second point
         cycle(stack[0], stack[1], 0.5);
         stack.erase(stack.begin());
-      } else {           // step 4: one cycle, discard Y's peak and valley
+      } else {  // step 4: one cycle, discard Y's peak and valley
         cycle(stack[n - 3], stack[n - 2], 1.0);
         stack.erase(stack.begin() + static_cast<long>(n) - 3, stack.begin() + static_cast<long>(n) - 1);
       }

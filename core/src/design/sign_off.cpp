@@ -1,9 +1,9 @@
 #include "kneering/design/sign_off.hpp"
 
 #include <algorithm>
-#include <filesystem>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "kneering/body/population.hpp"
@@ -42,7 +42,7 @@ DesignAssessment assess_over_motion(const RingDesign& design, const AssessOption
                                     const ShootingOptions& solver, const Motion& motion, double lowpass_hz,
                                     double shank_inertia) {
   DesignAssessment a = assess_design(design, options, solver);
-  if (!a.solved) return a;
+  if (!a.solved()) return a;
   const RingModel model(design, solver, options.formulation);
   GaitOptions go;
   go.lowpass_hz = lowpass_hz;
@@ -133,10 +133,12 @@ bool worse(double x, double y, bool lower_is_worse) {
 WorstCase worst_case(std::span<const SignOffCase> cases) {
   if (cases.empty()) throw InvalidInput("sign-off: no cases");
   for (const SignOffCase& c : cases)
-    if (!c.assessment.solved)
+    if (!c.assessment.solved())
       throw InvalidInput("sign-off: subject '" + c.subject + "' at " + c.corner + " did not solve");
   WorstCase w;
-  const auto margin = [](const DesignAssessment& a) { return std::min(a.yield_safety_factor, a.fatigue_safety_factor); };
+  const auto margin = [](const DesignAssessment& a) {
+    return std::min(a.yield_safety_factor, a.fatigue_safety_factor);
+  };
   w.verdict = cases[0].assessment.verdict;
   for (size_t i = 1; i < cases.size(); ++i) {
     const DesignAssessment& a = cases[i].assessment;

@@ -50,7 +50,10 @@ json to_json(const RingDesign& d, const RingFeaResult& f, const std::vector<RodC
   j["angles"] = json::array();
   for (size_t k = 0; k < f.angles.size(); ++k) {
     const RingFeaAngle& a = f.angles[k];
-    json row = {{"theta", a.theta}, {"Xe", a.Xe}, {"Mt", a.Mt}, {"vm_interior", a.vm_interior},
+    json row = {{"theta", a.theta},
+                {"Xe", a.Xe},
+                {"Mt", a.Mt},
+                {"vm_interior", a.vm_interior},
                 {"foot_force", {a.foot_force.x(), a.foot_force.y(), a.foot_force.z()}}};
     if (k < rod.size()) row["rod"] = {{"Xe", rod[k].Xe}, {"Mt", rod[k].Mt}, {"vm_interior", rod[k].vm_interior}};
     j["angles"].push_back(row);

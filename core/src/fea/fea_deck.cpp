@@ -71,12 +71,13 @@ std::string write_deck(const HexMesh& mesh, const DeckSpec& s) {
   const int ref = ref_node_id(mesh), rot = rot_node_id(mesh);
   for (const EndMotion& m : s.steps) {
     out << "*STEP,NLGEOM,INC=100000\n*STATIC\n" << num(s.increment) << ",1.0,1e-8," << num(s.increment) << "\n";
-    out << "*CONTROLS,PARAMETERS=FIELD\n" << num(s.residual_tolerance) << "," << num(s.correction_tolerance)
-        << ",0,0,0.02,1e-5,1e-3,1e-8\n";
+    out << "*CONTROLS,PARAMETERS=FIELD\n"
+        << num(s.residual_tolerance) << "," << num(s.correction_tolerance) << ",0,0,0.02,1e-5,1e-3,1e-8\n";
     out << "*BOUNDARY\n";
     for (int d = 0; d < 3; ++d) out << rot << "," << d + 1 << "," << d + 1 << "," << num(m.rotation[d]) << "\n";
     for (int d = 0; d < 3; ++d)
-      if (m.ref_displacement[d]) out << ref << "," << d + 1 << "," << d + 1 << "," << num(*m.ref_displacement[d]) << "\n";
+      if (m.ref_displacement[d])
+        out << ref << "," << d + 1 << "," << d + 1 << "," << num(*m.ref_displacement[d]) << "\n";
     // Output at the end of each step only.
     out << "*NODE PRINT,NSET=REF,FREQUENCY=100000\nU,RF\n*NODE PRINT,NSET=ROT,FREQUENCY=100000\nU,RF\n";
     out << "*NODE FILE,NSET=NALL,FREQUENCY=100000\nU\n*EL FILE,FREQUENCY=100000\nS\n*END STEP\n";

@@ -2,13 +2,13 @@
 // output to job.log.
 #include "kneering/fea/fea_run.hpp"
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 #include <vector>
 
 namespace kneering::fea {

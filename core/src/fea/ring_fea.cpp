@@ -87,8 +87,9 @@ std::vector<RodCheck> rod_check(const RingDesign& design, const std::vector<doub
   std::vector<RodCheck> out;
   for (size_t k = 0; k < thetas.size(); ++k) {
     if (k >= sols.size() || !sols[k].summary.IsSolutionUsable())
-      throw std::runtime_error("the rod did not converge at theta = " + format_number(thetas[k] * 180 / std::numbers::pi) +
-                               " deg" + (k < sols.size() ? ": " + sols[k].summary.BriefReport() : std::string()));
+      throw std::runtime_error(
+          "the rod did not converge at theta = " + format_number(thetas[k] * 180 / std::numbers::pi) + " deg" +
+          (k < sols.size() ? ": " + sols[k].summary.BriefReport() : std::string()));
     RodCheck c;
     c.Xe = sols[k].Xe;
     c.Mt = sols[k].Mt;

@@ -56,8 +56,8 @@ KneeForces inverse_dynamics(KneeJoint joint, const FlexionState& st, const KneeG
   }
   const double mg = m * body.g, s = std::sin(theta), c = std::cos(theta);
   const double tau_g = mg * k.r * c;
-  k.f_n = m * (k.rddot - k.r * w * w) - mg * s - ring.f_rr;                                   // (6a')
-  k.f_theta = m * (k.r * al + 2 * k.rdot * w) - mg * c - ring.f_rtheta;                      // (6b')
+  k.f_n = m * (k.rddot - k.r * w * w) - mg * s - ring.f_rr;                                         // (6a')
+  k.f_theta = m * (k.r * al + 2 * k.rdot * w) - mg * c - ring.f_rtheta;                             // (6b')
   k.tau_a = m * (k.r * k.r * al + 2 * k.r * k.rdot * w) + shank_inertia * al - tau_g - ring.tau_r;  // (6c')
   return k;
 }

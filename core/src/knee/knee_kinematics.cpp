@@ -66,7 +66,7 @@ KneeKinematics knee_kinematics(KneeModel model, double theta, const KneeGeometry
   validate_omega(omega);
   double ds_slide = 0;
   KneeKinematics k = geometry(model, theta, g, ds_slide);
-  k.v_roll = omega * k.rho;     // (1)
+  k.v_roll = omega * k.rho;      // (1)
   k.v_slide = omega * ds_slide;  // (2)
   return k;
 }
@@ -82,10 +82,14 @@ double mean_velocity_ratio(KneeModel model, double theta0, double theta1, const 
   // Model 3's ratio, (1) over (2): only rho and ds_slide/dtheta are needed.
   const auto ratio = [&](double t) { return ratio_of(ellipse_rho(t, g), model3_s_slide_d1(t, g.a)); };
   switch (model) {
-    case KneeModel::Pin: return kNaN;          // neither rolls nor slides
-    case KneeModel::TwoCircles: return kModel1Ratio;
-    case KneeModel::Rolling: return kInf;      // v_slide = 0
-    case KneeModel::RollingSliding: break;
+    case KneeModel::Pin:
+      return kNaN;  // neither rolls nor slides
+    case KneeModel::TwoCircles:
+      return kModel1Ratio;
+    case KneeModel::Rolling:
+      return kInf;  // v_slide = 0
+    case KneeModel::RollingSliding:
+      break;
   }
   if (theta1 == theta0) return ratio(theta0);
   const detail::QuadratureResult q = detail::integrate_gk15(ratio, theta0, theta1, 1e-12);

@@ -20,14 +20,16 @@ Eigen::Matrix2d rotation(double t) {
 Eigen::Vector2d condyle_point(KneeModel model, double phi, const KneeGeometry& g) {
   const Eigen::Vector2d n = normal(phi);
   switch (model) {
-    case KneeModel::Pin: return Eigen::Vector2d(0, g.b_e) + g.b_e * n;
+    case KneeModel::Pin:
+      return Eigen::Vector2d(0, g.b_e) + g.b_e * n;
     case KneeModel::TwoCircles: {
       const Eigen::Vector2d c2(0, g.r2);
       if (phi < g.theta_t) return c2 + g.r2 * n;
       return c2 + (g.r2 - g.r1) * normal(g.theta_t) + g.r1 * n;  // tangent at theta_t
     }
     case KneeModel::Rolling:
-    case KneeModel::RollingSliding: break;
+    case KneeModel::RollingSliding:
+      break;
   }
   // Support point of the ellipse x^2/a^2 + (y - b)^2/b^2 = 1 in the direction n.
   const double a = g.a, b = g.b_e;

@@ -6,9 +6,7 @@
 
 namespace kneering {
 
-double model3_s_slide(double t, double a) {
-  return a * t * (0.876 + t * (0.098 + t * (-0.358 + t * 0.113)));
-}
+double model3_s_slide(double t, double a) { return a * t * (0.876 + t * (0.098 + t * (-0.358 + t * 0.113))); }
 double model3_s_slide_d1(double t, double a) {
   return a * (0.876 + t * (2 * 0.098 + t * (3 * -0.358 + t * 4 * 0.113)));
 }

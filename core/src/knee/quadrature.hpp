@@ -14,8 +14,7 @@ struct QuadratureResult {
 // Integrates f over [a, b] (a <= b or a > b), bisecting the subinterval with the
 // largest error estimate until the total estimate meets the tolerance or
 // max_intervals subintervals are in use (then converged = false).
-QuadratureResult integrate_gk15(const std::function<double(double)>& f, double a, double b,
-                                double rel_tol = 1e-12, double abs_tol = 0.0,
-                                int max_intervals = 2000);
+QuadratureResult integrate_gk15(const std::function<double(double)>& f, double a, double b, double rel_tol = 1e-12,
+                                double abs_tol = 0.0, int max_intervals = 2000);
 
 }  // namespace kneering::detail

@@ -20,8 +20,8 @@ RingSolution solve_sample(const RingModel& model, const Motion& m, size_t i, con
   if (!s.summary.IsSolutionUsable() && warm) s = model.solve(m.theta[i]);  // a large jump: start cold
   if (!s.summary.IsSolutionUsable())
     throw RingSolveFailed("ring solve failed at t = " + format_number(m.t[i]) + " s (line " +
-                          std::to_string(m.line.empty() ? 0 : m.line[i]) + "), theta = " +
-                          format_number(rad_to_deg(m.theta[i])) + " deg: residual " +
+                          std::to_string(m.line.empty() ? 0 : m.line[i]) +
+                          "), theta = " + format_number(rad_to_deg(m.theta[i])) + " deg: residual " +
                           format_number(s.summary.residual) + " (" + s.summary.BriefReport() + ")");
   return s;
 }

@@ -53,13 +53,15 @@ size_t coordinate_column(const RawTable& t, bool opensim, const MotionReadOption
   if (o.coordinate) {
     const size_t c = find_column(t, *o.coordinate, false);
     if (c == t.labels.size() || c == find_column(t, t.time_label, true))
-      throw InvalidInput(where(name, 0) + "no coordinate column '" + *o.coordinate + "' (columns: " + column_list(t) + ")");
+      throw InvalidInput(where(name, 0) + "no coordinate column '" + *o.coordinate + "' (columns: " + column_list(t) +
+                         ")");
     return c;
   }
   if (opensim) {
     for (size_t i = 0; i < t.labels.size(); ++i)
       if (t.labels[i].rfind("knee_angle", 0) == 0) return i;
-    throw InvalidInput(where(name, 0) + "no column whose name starts with knee_angle; choose one with --coordinate NAME (columns: " +
+    throw InvalidInput(where(name, 0) +
+                       "no column whose name starts with knee_angle; choose one with --coordinate NAME (columns: " +
                        column_list(t) + ")");
   }
   const size_t c = find_column(t, "theta_deg", false);
@@ -72,7 +74,8 @@ size_t coordinate_column(const RawTable& t, bool opensim, const MotionReadOption
 }  // namespace
 
 // Time strictly increasing and uniform within tol (MODEL.md §4).
-double check_uniform_time(const std::vector<double>& t, const std::vector<int>& line, double tol, std::string_view name) {
+double check_uniform_time(const std::vector<double>& t, const std::vector<int>& line, double tol,
+                          std::string_view name) {
   if (t.size() < 2 || line.size() != t.size())
     throw InvalidInput(where(name, 0) + "uniform time needs at least 2 samples with a line each");
   for (size_t i = 1; i < t.size(); ++i)
@@ -83,10 +86,10 @@ double check_uniform_time(const std::vector<double>& t, const std::vector<int>& 
   for (size_t i = 1; i < t.size(); ++i) {
     const double step = t[i] - t[i - 1], rel = std::abs(step - mean) / mean;
     if (rel > tol)
-      throw InvalidInput(where(name, line[i]) + "time step " + format_number(step) + " s (from t = " +
-                         format_number(t[i - 1]) + " s) differs from the mean step " + format_number(mean) +
-                         " s by " + format_number(rel) + " relative, more than the tolerance " + format_number(tol) +
-                         ": samples must be uniformly spaced in time");
+      throw InvalidInput(where(name, line[i]) + "time step " + format_number(step) +
+                         " s (from t = " + format_number(t[i - 1]) + " s) differs from the mean step " +
+                         format_number(mean) + " s by " + format_number(rel) + " relative, more than the tolerance " +
+                         format_number(tol) + ": samples must be uniformly spaced in time");
   }
   return mean;
 }
@@ -94,7 +97,8 @@ double check_uniform_time(const std::vector<double>& t, const std::vector<int>& 
 namespace {
 
 // Sign (refusing mostly negative samples when it was not given) and range.
-void apply_sign_and_range(Motion& m, const std::vector<double>& raw, const MotionReadOptions& o, std::string_view name) {
+void apply_sign_and_range(Motion& m, const std::vector<double>& raw, const MotionReadOptions& o,
+                          std::string_view name) {
   const size_t n = raw.size();
   if (o.flexion_sign) {
     if (*o.flexion_sign != 1 && *o.flexion_sign != -1)
@@ -103,7 +107,8 @@ void apply_sign_and_range(Motion& m, const std::vector<double>& raw, const Motio
     const auto neg = std::count_if(raw.begin(), raw.end(), [](double v) { return v < 0; });
     if (2 * size_t(neg) > n)
       throw InvalidInput(where(name, 0) + std::to_string(neg) + " of " + std::to_string(n) + " samples of " +
-                         m.coordinate + " are negative: this model counts knee flexion negative (as gait2354 "
+                         m.coordinate +
+                         " are negative: this model counts knee flexion negative (as gait2354 "
                          "does); give --flexion-sign -1 (or --flexion-sign 1 to read them as they are)");
   }
   const double sign = o.flexion_sign.value_or(1), lo = deg_to_rad(kThetaMinDeg), hi = deg_to_rad(kThetaMaxDeg);
@@ -167,7 +172,8 @@ Motion parse_motion(std::string_view text, std::string_view name, const MotionRe
                        std::to_string(kMotionMinSamples) + " are needed to differentiate");
   bool degrees = true;
   if (opensim && t.in_degrees) degrees = *t.in_degrees;
-  if (opensim && !t.in_degrees) m.warnings.push_back("no inDegrees in the header of '" + m.source + "': read as degrees");
+  if (opensim && !t.in_degrees)
+    m.warnings.push_back("no inDegrees in the header of '" + m.source + "': read as degrees");
   if (!opensim && m.coordinate.size() > 4 && m.coordinate.ends_with("_rad")) degrees = false;
   std::vector<double> raw;
   for (size_t i = 0; i < t.rows.size(); ++i) {

@@ -141,15 +141,16 @@ RawTable parse_opensim(std::string_view text, std::string_view name) {
       n_columns = header_count(words[1], "datacolumns", name, ln);
   }
   if (!ended)
-    throw InvalidInput(where(name, int(lines.size())) + "no 'endheader' line: an OpenSim motion file has a header "
+    throw InvalidInput(where(name, int(lines.size())) +
+                       "no 'endheader' line: an OpenSim motion file has a header "
                        "ending in 'endheader' before its column labels");
   while (i < lines.size() && trim(lines[i]).empty()) ++i;
   if (i == lines.size()) throw InvalidInput(where(name, int(lines.size())) + "no column labels after 'endheader'");
   const int label_line = int(i) + 1;
   for (const auto w : split_ws(lines[i])) t.labels.emplace_back(w);
   if (n_columns && *n_columns != long(t.labels.size()))
-    throw InvalidInput(where(name, label_line) + std::to_string(t.labels.size()) + " column labels, the header says nColumns=" +
-                       std::to_string(*n_columns));
+    throw InvalidInput(where(name, label_line) + std::to_string(t.labels.size()) +
+                       " column labels, the header says nColumns=" + std::to_string(*n_columns));
   for (++i; i < lines.size(); ++i) {
     if (trim(lines[i]).empty()) continue;
     add_row(t, split_ws(lines[i]), name, int(i) + 1);

@@ -37,9 +37,8 @@ Rates flexion_rates(const std::vector<double>& theta, double dt, double lowpass_
   r.dt = dt;
   r.lowpass_hz = lowpass_hz;
   if (theta.size() < 4) throw InvalidInput("rates need at least 4 samples, got " + std::to_string(theta.size()));
-  r.theta = lowpass_hz > 0 ? filtfilt(butterworth4_lowpass(lowpass_hz, 1 / dt), theta,
-                                      settling_pad(lowpass_hz, 1 / dt))
-                            : theta;
+  r.theta = lowpass_hz > 0 ? filtfilt(butterworth4_lowpass(lowpass_hz, 1 / dt), theta, settling_pad(lowpass_hz, 1 / dt))
+                           : theta;
   central_differences(r.theta, dt, r.omega, r.alpha);
   return r;
 }

@@ -33,9 +33,7 @@ ExtensionEnd extension_end(const Sensor& s) {
 }
 
 // theta at a reading clamped into the calibrated range.
-double theta_at(const Sensor& s, double xe) {
-  return s.estimate(std::clamp(xe, s.xe_min(), s.xe_max())).theta;
-}
+double theta_at(const Sensor& s, double xe) { return s.estimate(std::clamp(xe, s.xe_min(), s.xe_max())).theta; }
 
 }  // namespace
 
@@ -85,8 +83,10 @@ std::vector<SensorSeriesSample> estimate_series(const Sensor& sensor, const std:
   for (size_t i = 0; i < t.size(); ++i) {
     if (out[i].in_range) continue;
     const auto next = std::lower_bound(known.begin(), known.end(), i);
-    if (next == known.begin()) theta[i] = theta[*next];
-    else if (next == known.end()) theta[i] = theta[known.back()];
+    if (next == known.begin())
+      theta[i] = theta[*next];
+    else if (next == known.end())
+      theta[i] = theta[known.back()];
     else {
       const size_t a = *(next - 1), b = *next;
       theta[i] = theta[a] + (theta[b] - theta[a]) * double(i - a) / double(b - a);

@@ -39,8 +39,8 @@ void RingDesign::validate() const {
   require_in_range("section width b", b, 1e-6, 1.0, "m");
   require_in_range("aspect ratio b/h", b / h, 1.0, 100.0);
   if (b > R)
-    throw InvalidInput("section width b = " + format_number(b) + " m must not exceed the ring radius R = " +
-                       format_number(R) + " m");
+    throw InvalidInput("section width b = " + format_number(b) +
+                       " m must not exceed the ring radius R = " + format_number(R) + " m");
   knee_geometry.validate();
 }
 

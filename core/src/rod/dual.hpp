@@ -70,7 +70,15 @@ struct NumTraits<kneering::rod::Dual> : NumTraits<double> {
   using NonInteger = kneering::rod::Dual;
   using Nested = kneering::rod::Dual;
   using Literal = double;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 2, AddCost = 2, MulCost = 3 };
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 2,
+    AddCost = 2,
+    MulCost = 3
+  };
 };
 template <typename Op>
 struct ScalarBinaryOpTraits<kneering::rod::Dual, double, Op> {

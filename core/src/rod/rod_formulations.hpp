@@ -72,9 +72,9 @@ struct QuaternionRod {
     const S w = x(3), a = x(4), b = x(5), c = x(6);
     const S s2 = S(2.0) / (w * w + a * a + b * b + c * c);
     Mat3<S> D;
-    D << S(1.0) - s2 * (b * b + c * c), s2 * (a * b - w * c), s2 * (a * c + w * b),
-        s2 * (a * b + w * c), S(1.0) - s2 * (a * a + c * c), s2 * (b * c - w * a),
-        s2 * (a * c - w * b), s2 * (b * c + w * a), S(1.0) - s2 * (a * a + b * b);
+    D << S(1.0) - s2 * (b * b + c * c), s2 * (a * b - w * c), s2 * (a * c + w * b), s2 * (a * b + w * c),
+        S(1.0) - s2 * (a * a + c * c), s2 * (b * c - w * a), s2 * (a * c - w * b), s2 * (b * c + w * a),
+        S(1.0) - s2 * (a * a + b * b);
     return D;
   }
 
@@ -177,8 +177,8 @@ struct PaperRod {
     const Eigen::Matrix3d Q0 = c.undeformed.frame(s);
     const Mat3<S> Q0s = Q0.template cast<S>();
     const Mat3<S> D = Q0s * frame_matrix(x).transpose();
-    return {lift<S>(c.undeformed.position(s)) + Q0s * x.template segment<3>(9), D,
-            D * x.template segment<3>(0), D * x.template segment<3>(3)};
+    return {lift<S>(c.undeformed.position(s)) + Q0s * x.template segment<3>(9), D, D * x.template segment<3>(0),
+            D * x.template segment<3>(3)};
   }
 
   template <class S>

@@ -15,8 +15,7 @@ Eigen::Vector3d rotation_mismatch(const Eigen::Matrix3d& a, const Eigen::Matrix3
   return 0.5 * Eigen::Vector3d(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));
 }
 
-UndeformedRod::UndeformedRod(const Eigen::Vector3d& r_root, const Eigen::Matrix3d& q_root,
-                             const Eigen::Vector3d& k)
+UndeformedRod::UndeformedRod(const Eigen::Vector3d& r_root, const Eigen::Matrix3d& q_root, const Eigen::Vector3d& k)
     : r_root_(r_root), q_root_(q_root), K_(skew(k)), kappa_(k.norm()) {}
 
 namespace {
@@ -31,8 +30,7 @@ Coefficients coefficients(double kappa, double s) {
     return {s * (1 - x2 / 6 + x2 * x2 / 120), s * s * (0.5 - x2 / 24 + x2 * x2 / 720),
             s * s * s * (1.0 / 6 - x2 / 120 + x2 * x2 / 5040)};
   }
-  return {std::sin(x) / kappa, (1 - std::cos(x)) / (kappa * kappa),
-          (x - std::sin(x)) / (kappa * kappa * kappa)};
+  return {std::sin(x) / kappa, (1 - std::cos(x)) / (kappa * kappa), (x - std::sin(x)) / (kappa * kappa * kappa)};
 }
 }  // namespace
 

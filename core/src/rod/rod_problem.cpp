@@ -31,9 +31,10 @@ void require_rotation(const std::string& name, const Eigen::Matrix3d& r) {
   require_finite(name, r);
   const double orth = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (orth > 1e-9 || std::abs(r.determinant() - 1) > 1e-9)
-    throw InvalidInput(name + " is not a rotation (columns i_x, i_y, i_z orthonormal, det +1): "
-                       "|F^T F - I| = " + format_number(orth) + ", det = " + format_number(r.determinant()) +
-                       ", tolerance 1e-9");
+    throw InvalidInput(name +
+                       " is not a rotation (columns i_x, i_y, i_z orthonormal, det +1): "
+                       "|F^T F - I| = " +
+                       format_number(orth) + ", det = " + format_number(r.determinant()) + ", tolerance 1e-9");
 }
 
 int validate_end(const std::string& name, const RodEnd& e) {

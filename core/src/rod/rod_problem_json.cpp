@@ -18,7 +18,8 @@ using nlohmann::json;
 
 // Field access that names the offending field in every error.
 void allow_only(const json& j, const std::string& where, const std::set<std::string>& keys) {
-  if (!j.is_object()) throw InvalidInput((where.empty() ? std::string("the problem") : where) + " must be a JSON object");
+  if (!j.is_object())
+    throw InvalidInput((where.empty() ? std::string("the problem") : where) + " must be a JSON object");
   for (const auto& [k, v] : j.items())
     if (!keys.count(k)) {
       std::string allowed;
@@ -48,13 +49,12 @@ double number(const json& j, const std::string& name) {
 // An integer in [lo, hi], range checked before narrowing (1e20 is not 1e20 mod 2^32).
 int integer(const json& j, const std::string& name, int lo, int hi) {
   if (!j.is_number_integer()) throw InvalidInput(name + " must be an integer (got " + shown(j) + ")");
-  const bool in = j.is_number_unsigned()
-                      ? j.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi) &&
-                            (lo <= 0 || j.get<std::uint64_t>() >= static_cast<std::uint64_t>(lo))
-                      : j.get<std::int64_t>() >= lo && j.get<std::int64_t>() <= hi;
+  const bool in = j.is_number_unsigned() ? j.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi) &&
+                                               (lo <= 0 || j.get<std::uint64_t>() >= static_cast<std::uint64_t>(lo))
+                                         : j.get<std::int64_t>() >= lo && j.get<std::int64_t>() <= hi;
   if (!in)
-    throw InvalidInput(name + " = " + shown(j) + " is out of range [" + std::to_string(lo) + ", " +
-                       std::to_string(hi) + "]");
+    throw InvalidInput(name + " = " + shown(j) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                       "]");
   return static_cast<int>(j.get<std::int64_t>());
 }
 
@@ -64,7 +64,8 @@ std::string text(const json& j, const std::string& name) {
 }
 
 Eigen::Vector3d vec3(const json& j, const std::string& name) {
-  if (!j.is_array() || j.size() != 3) throw InvalidInput(name + " must be an array of 3 numbers (got " + shown(j) + ")");
+  if (!j.is_array() || j.size() != 3)
+    throw InvalidInput(name + " must be an array of 3 numbers (got " + shown(j) + ")");
   return {number(j[0], name + "[0]"), number(j[1], name + "[1]"), number(j[2], name + "[2]")};
 }
 
@@ -133,8 +134,9 @@ RodStiffness stiffness(const json& j) {
 ShootingOptions solver(const json& j) {
   ShootingOptions o;
   if (j.is_null()) return o;
-  allow_only(j, "solver", {"nodes", "steps", "tolerance", "max_iterations", "alpha", "jacobian", "integrator",
-                           "max_halvings", "line_search"});
+  allow_only(j, "solver",
+             {"nodes", "steps", "tolerance", "max_iterations", "alpha", "jacobian", "integrator", "max_halvings",
+              "line_search"});
   if (j.contains("nodes")) o.nodes = integer(j["nodes"], "solver.nodes", 2, 200);
   if (j.contains("steps")) o.steps_per_segment = integer(j["steps"], "solver.steps", 1, 10000);
   if (j.contains("tolerance")) o.tolerance = number(j["tolerance"], "solver.tolerance");
@@ -162,8 +164,9 @@ ShootingOptions solver(const json& j) {
 }
 
 RodProblemFile parse(const json& j) {
-  allow_only(j, "", {"length", "curvature", "stiffness", "section", "material", "root", "tip", "distributed_force",
-                     "distributed_moment", "load_steps", "solver", "formulation", "reference_length", "comment"});
+  allow_only(j, "",
+             {"length", "curvature", "stiffness", "section", "material", "root", "tip", "distributed_force",
+              "distributed_moment", "load_steps", "solver", "formulation", "reference_length", "comment"});
   RodProblemFile p;
   RodProblem& r = p.problem;
   if (!j.contains("length")) throw InvalidInput("length (m) is missing");

@@ -31,12 +31,12 @@ namespace kneering {
 using Mat13 = Eigen::Matrix<double, rod::kStateSize, rod::kStateSize>;
 
 struct ShootingJacobian {
-  std::vector<Mat13> Phi;  // dX(s_{i+1}) / dx_i
-  Mat13 B0, BL;            // dg / dx_1, dg / dx_m
+  std::vector<Mat13> Phi;      // dX(s_{i+1}) / dx_i
+  Mat13 B0, BL;                // dg / dx_1, dg / dx_m
   Eigen::FullPivLU<Mat13> lu;  // of B_0 + B_L Phi_{m-1} ... Phi_1
   int nodes = 0;
   Formulation formulation = Formulation::Quaternion;
-  long options_tag = 0;    // integrator and steps it was computed with
+  long options_tag = 0;  // integrator and steps it was computed with
   // Broyden's rank-one corrections of its inverse (BroydenInverse), carried
   // along a continuation with the Jacobian.
   std::vector<Eigen::VectorXd> broyden_u, broyden_y;
@@ -55,9 +55,7 @@ class Shooter {
   }
 
   int nodes() const { return m_; }
-  Formulation formulation() const {
-    return std::is_same_v<F, PaperRod> ? Formulation::Paper : Formulation::Quaternion;
-  }
+  Formulation formulation() const { return std::is_same_v<F, PaperRod> ? Formulation::Paper : Formulation::Quaternion; }
   long options_tag() const { return static_cast<long>(o_.integrator) * 100000L + o_.steps_per_segment; }
   double node_s(int i) const { return s_[i]; }
 

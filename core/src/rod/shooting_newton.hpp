@@ -102,8 +102,8 @@ class ShootingNewton {
       if (!fresh && last_r.size() == r.size()) BroydenInverse(*jac).update(x - last_x, r - last_r, base);
       Eigen::VectorXd dx;
       if (!sh_.newton_step(res, *jac, dx)) {
-        why = "singular Jacobian DC at load factor " + format_number(lambda) + ", residual " +
-              format_number(res.norm) + " (the boundary conditions may not hold the rod)";
+        why = "singular Jacobian DC at load factor " + format_number(lambda) + ", residual " + format_number(res.norm) +
+              " (the boundary conditions may not hold the rod)";
         return StepResult::Singular;
       }
       if (!fresh) dx = -BroydenInverse(*jac).apply(r, base);

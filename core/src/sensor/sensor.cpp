@@ -37,9 +37,9 @@ bool check_monotonic(const std::vector<double>& theta, const std::vector<double>
   const bool increasing = xe.back() > xe.front();
   for (size_t i = 1; i < xe.size(); ++i)
     if ((xe[i] > xe[i - 1]) != increasing || xe[i] == xe[i - 1])
-      throw InvalidInput("X_e(theta) of this ring is not strictly monotonic on the calibration range: it turns at theta = " +
-                         format_number(rad_to_deg(theta[i - 1])) + " deg (X_e = " + mm(xe[i - 1]) +
-                         "); narrow the calibration range");
+      throw InvalidInput(
+          "X_e(theta) of this ring is not strictly monotonic on the calibration range: it turns at theta = " +
+          format_number(rad_to_deg(theta[i - 1])) + " deg (X_e = " + mm(xe[i - 1]) + "); narrow the calibration range");
   return increasing;
 }
 
@@ -57,8 +57,8 @@ Sensor::Sensor(RingDesign design, LegBody body, ShootingOptions solver, Formulat
   std::vector<double> thetas = grid.thetas();
   if (thetas.size() < 2) throw InvalidInput("the calibration needs at least two angles");
   auto sols = solve_ring_sweep(design, thetas, solver, formulation);
-  impl_ = std::make_unique<Impl>(Impl{RingModel(design, solver, formulation), body, options, std::move(sols),
-                                      std::move(thetas), {}, true});
+  impl_ = std::make_unique<Impl>(
+      Impl{RingModel(design, solver, formulation), body, options, std::move(sols), std::move(thetas), {}, true});
   for (const RingSolution& s : impl_->calibration) impl_->xe.push_back(s.Xe);
   impl_->increasing = check_monotonic(impl_->theta, impl_->xe);
 }

@@ -24,7 +24,8 @@ void write_csv(const FigureData& fig, std::ostream& out) {
         out << quoted(p.title) << "," << quoted(s.name) << "," << buf << "\n";
       }
   out << "# " << fig.id << ": " << fig.title << "\n";
-  for (const Panel& p : fig.panels) out << "# panel '" << p.title << "': x = " << p.x_label << ", y = " << p.y_label << "\n";
+  for (const Panel& p : fig.panels)
+    out << "# panel '" << p.title << "': x = " << p.x_label << ", y = " << p.y_label << "\n";
   for (const std::string& n : fig.notes) out << "# " << n << "\n";
 }
 

@@ -71,8 +71,8 @@ std::vector<RingSolution> solve_ring_sweep(const RingDesign& design, const std::
   for (size_t i = 0; i < out.size(); ++i) {
     const ShootingSummary& s = out[i].summary;
     if (!s.IsSolutionUsable())
-      throw RingSolveFailed("ring solve failed at theta = " + format_number(rad_to_deg(thetas[i])) +
-                               " deg: residual " + format_number(s.residual) + " (" + s.BriefReport() + ")");
+      throw RingSolveFailed("ring solve failed at theta = " + format_number(rad_to_deg(thetas[i])) + " deg: residual " +
+                            format_number(s.residual) + " (" + s.BriefReport() + ")");
   }
   if (out.size() != thetas.size()) {
     if (cancelled) throw StudyCancelled("study cancelled");

@@ -64,8 +64,7 @@ Fig10Data compute_fig10(const StudySettings& s, const RingDesign& ring, const Sw
     d.without_ring.push_back(inverse_dynamics(KneeJoint::Bio, d.theta[i], s.knee, s.body));
     d.with_ring.push_back(inverse_dynamics(KneeJoint::Bio, d.theta[i], s.knee, s.body, sols[i].calf));
   }
-  d.differences = {difference("f_n", 3.7, d, &KneeForces::f_n),
-                   difference("f_theta", 14.5, d, &KneeForces::f_theta),
+  d.differences = {difference("f_n", 3.7, d, &KneeForces::f_n), difference("f_theta", 14.5, d, &KneeForces::f_theta),
                    difference("tau_a", 1.2, d, &KneeForces::tau_a)};
   return d;
 }
@@ -75,8 +74,9 @@ FigureData fig10_figure(const Fig10Data& d) {
   f.panels.push_back(force_panel(d, "f_n", "f_n (N)", &KneeForces::f_n));
   f.panels.push_back(force_panel(d, "f_theta", "f_theta (N)", &KneeForces::f_theta));
   f.panels.push_back(force_panel(d, "tau_a", "tau_a (N m)", &KneeForces::tau_a));
-  f.notes.push_back("maximum differences over 0 <= theta < 90 deg: quantity, peak-relative %, pointwise max % "
-                    "(at theta deg), paper %");
+  f.notes.push_back(
+      "maximum differences over 0 <= theta < 90 deg: quantity, peak-relative %, pointwise max % "
+      "(at theta deg), paper %");
   for (const Fig10Difference& x : d.differences)
     f.notes.push_back(x.quantity + ": " + format_number(x.peak_relative_pct) + " %, " +
                       format_number(x.pointwise_max_pct) + " % (at " + format_number(x.theta_pointwise_deg) +

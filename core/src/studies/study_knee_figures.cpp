@@ -24,8 +24,7 @@ std::vector<Row> kinematics(KneeModel model, const StudySettings& s) {
 
 // One series of a kinematic quantity, scaled to display units; non-finite
 // points (the ratio where v_slide = 0) are left out.
-Series series_of(const std::string& name, const std::vector<Row>& rows, double KneeKinematics::*field,
-                 double scale) {
+Series series_of(const std::string& name, const std::vector<Row>& rows, double KneeKinematics::*field, double scale) {
   Series s{name, {}, {}};
   for (const Row& row : rows) {
     const double y = row.k.*field * scale;
@@ -44,9 +43,11 @@ FigureData make_fig3(const StudySettings& s) {
   const std::pair<const char*, KneeModel> models[] = {{"Model 1 (two circles)", KneeModel::TwoCircles},
                                                       {"Model 2 (rolling)", KneeModel::Rolling},
                                                       {"Model 3 (rolling and sliding)", KneeModel::RollingSliding}};
-  for (const auto& [name, model] : models) p.series.push_back(series_of(name, kinematics(model, s), &KneeKinematics::contact, 1e3));
+  for (const auto& [name, model] : models)
+    p.series.push_back(series_of(name, kinematics(model, s), &KneeKinematics::contact, 1e3));
   f.panels.push_back(std::move(p));
-  f.notes.push_back("Model 1 switches from r2 to r1 at theta_t = " + format_number(rad_to_deg(s.knee.theta_t)) + " deg");
+  f.notes.push_back("Model 1 switches from r2 to r1 at theta_t = " + format_number(rad_to_deg(s.knee.theta_t)) +
+                    " deg");
   f.notes.push_back("the paper's MRI points are not in its text and are not shown");
   return f;
 }

@@ -103,8 +103,8 @@ void run_fig8_jobs(std::vector<Fig8Job>& jobs, const StudySettings& s, const std
         return !stop.load();
       };
       try {
-        const auto sols = solve_ring_sweep(example1_ring(job.material, job.aspect), thetas, s.solver,
-                                           s.formulation, step);
+        const auto sols =
+            solve_ring_sweep(example1_ring(job.material, job.aspect), thetas, s.solver, s.formulation, step);
         for (const RingSolution& sol : sols) job.mt_norm.push_back(sol.Mt_norm);
       } catch (...) {
         job.error = std::current_exception();
@@ -141,8 +141,9 @@ FigureData make_fig8(const StudySettings& s, const SweepProgress& progress) {
     p.series.push_back(std::move(ser));
   }
   f.panels.push_back(std::move(p));
-  f.notes.push_back("h = 0.635 mm, b = (b/h) h; M_t R/(E I33) depends on the material only through "
-                    "GJ/(E I33) = J / (2 (1 + nu) I33), i.e. through nu");
+  f.notes.push_back(
+      "h = 0.635 mm, b = (b/h) h; M_t R/(E I33) depends on the material only through "
+      "GJ/(E I33) = J / (2 (1 + nu) I33), i.e. through nu");
   return f;
 }
 

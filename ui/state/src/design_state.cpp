@@ -35,8 +35,12 @@ KneeJoint DesignState::ring_joint() const {
 
 Material DesignState::material_value() const {
   if (material == "custom")
-    return Material{"custom",       gpa_to_pa(custom.E_gpa),        custom.nu,
-                    custom.density, mpa_to_pa(custom.yield_mpa),    mpa_to_pa(custom.ultimate_mpa),
+    return Material{"custom",
+                    gpa_to_pa(custom.E_gpa),
+                    custom.nu,
+                    custom.density,
+                    mpa_to_pa(custom.yield_mpa),
+                    mpa_to_pa(custom.ultimate_mpa),
                     mpa_to_pa(custom.endurance_mpa)};
   Material m = material_by_name(material);
   if (strength.yield_mpa) m.yield = mpa_to_pa(*strength.yield_mpa);
@@ -123,8 +127,8 @@ ShootingOptions DesignState::shooting_options() const {
 
 bool same_ring_problem(const DesignState& a, const DesignState& b) {
   auto key = [](const DesignState& s) {
-    return std::tie(s.material, s.custom, s.aspect, s.h_mm, s.R_mm, s.offsets, s.torsion, s.self_weight,
-                    s.solver, s.subject);
+    return std::tie(s.material, s.custom, s.aspect, s.h_mm, s.R_mm, s.offsets, s.torsion, s.self_weight, s.solver,
+                    s.subject);
   };
   return key(a) == key(b) && a.ring_joint() == b.ring_joint();
 }

@@ -3,8 +3,8 @@
 #include "kneering/state/design_state_json.hpp"
 
 #include <climits>
-#include <map>
 #include <cstdint>
+#include <map>
 #include <set>
 #include <type_traits>
 
@@ -81,10 +81,18 @@ void write_design(const DesignState& s, ordered_json& j) {
     const auto dot = f.json.find('.');
     ordered_json& at = dot == std::string::npos ? j[f.json] : j[f.json.substr(0, dot)][f.json.substr(dot + 1)];
     switch (f.kind) {
-      case FieldKind::Choice: at = f.get_text(s); break;
-      case FieldKind::Flag: at = f.get(s) != 0.0; break;
-      case FieldKind::Integer: at = static_cast<int>(f.get(s)); break;
-      case FieldKind::Number: at = f.get(s); break;
+      case FieldKind::Choice:
+        at = f.get_text(s);
+        break;
+      case FieldKind::Flag:
+        at = f.get(s) != 0.0;
+        break;
+      case FieldKind::Integer:
+        at = static_cast<int>(f.get(s));
+        break;
+      case FieldKind::Number:
+        at = f.get(s);
+        break;
     }
   }
   j["view"]["presentation"] = s.view.presentation;
@@ -105,8 +113,10 @@ void write_design(const DesignState& s, ordered_json& j) {
   if (s.subject.knee_scale) subject["knee_scale"] = *s.subject.knee_scale;
   if (!s.subject.name.empty()) subject["name"] = s.subject.name;
   j["subject"] = subject;
-  j["tolerances"] = {{"h_mm", s.tolerances.h_mm},     {"b_mm", s.tolerances.b_mm},
-                     {"R_mm", s.tolerances.R_mm},     {"E_pct", s.tolerances.E_pct},
+  j["tolerances"] = {{"h_mm", s.tolerances.h_mm},
+                     {"b_mm", s.tolerances.b_mm},
+                     {"R_mm", s.tolerances.R_mm},
+                     {"E_pct", s.tolerances.E_pct},
                      {"yield_pct", s.tolerances.yield_pct}};
 }
 
@@ -145,9 +155,9 @@ void read_material(Reader& top, DesignState& s) {
   custom.get("endurance_mpa", s.custom.endurance_mpa);
   custom.finish();
   Reader strength = top.child("strength_override");
-  for (auto [key, value] : {std::pair{"yield_mpa", &s.strength.yield_mpa},
-                             std::pair{"ultimate_mpa", &s.strength.ultimate_mpa},
-                             std::pair{"endurance_mpa", &s.strength.endurance_mpa}}) {
+  for (auto [key, value] :
+       {std::pair{"yield_mpa", &s.strength.yield_mpa}, std::pair{"ultimate_mpa", &s.strength.ultimate_mpa},
+        std::pair{"endurance_mpa", &s.strength.endurance_mpa}}) {
     double v = 0;
     if (strength.get(key, v)) *value = v;
   }
@@ -184,8 +194,10 @@ DesignState read_design(Reader& top) {
   for (const FieldSpec& f : design_fields()) {
     if (f.json.empty()) continue;
     const auto dot = f.json.find('.');
-    if (dot == std::string::npos) read_field(f, top, f.json.c_str(), s);
-    else read_field(f, reader(f.json.substr(0, dot)), f.json.c_str() + dot + 1, s);
+    if (dot == std::string::npos)
+      read_field(f, top, f.json.c_str(), s);
+    else
+      read_field(f, reader(f.json.substr(0, dot)), f.json.c_str() + dot + 1, s);
   }
   reader("view").get("presentation", s.view.presentation);
   read_material(top, s);
@@ -224,9 +236,11 @@ Session session_from_json(const json& j) {
   Reader top(j, "");
   std::string format;
   int version = 0;
-  if (!top.get("format", format)) throw InvalidInput("session: 'format' is missing (expected '" + std::string(kSessionFormat) + "')");
+  if (!top.get("format", format))
+    throw InvalidInput("session: 'format' is missing (expected '" + std::string(kSessionFormat) + "')");
   if (!top.get("version", version))
-    throw InvalidInput("session: 'version' is missing (this build reads version " + std::to_string(kSessionVersion) + ")");
+    throw InvalidInput("session: 'version' is missing (this build reads version " + std::to_string(kSessionVersion) +
+                       ")");
   if (format != kSessionFormat)
     throw InvalidInput("session: 'format' is '" + format + "', expected '" + kSessionFormat + "'");
   if (version != kSessionVersion)

@@ -16,11 +16,16 @@ constexpr LabelLayer kLayers[] = {LabelLayer::Scene, LabelLayer::Knee, LabelLaye
 
 const char* to_string(LabelLayer layer) {
   switch (layer) {
-    case LabelLayer::Scene: return "scene";
-    case LabelLayer::Knee: return "knee";
-    case LabelLayer::Chart: return "chart";
-    case LabelLayer::Overlay: return "overlay";
-    case LabelLayer::Widget: return "widget";
+    case LabelLayer::Scene:
+      return "scene";
+    case LabelLayer::Knee:
+      return "knee";
+    case LabelLayer::Chart:
+      return "chart";
+    case LabelLayer::Overlay:
+      return "overlay";
+    case LabelLayer::Widget:
+      return "widget";
   }
   return "scene";
 }
@@ -28,8 +33,13 @@ const char* to_string(LabelLayer layer) {
 std::string label_boxes_json(const std::vector<LabelBox>& boxes) {
   nlohmann::ordered_json labels = nlohmann::ordered_json::array();
   for (const LabelBox& b : boxes) {
-    labels.push_back({{"text", b.text}, {"x", b.x}, {"y", b.y}, {"w", b.w}, {"h", b.h},
-                      {"layer", to_string(b.layer)}, {"clipped", b.clipped}});
+    labels.push_back({{"text", b.text},
+                      {"x", b.x},
+                      {"y", b.y},
+                      {"w", b.w},
+                      {"h", b.h},
+                      {"layer", to_string(b.layer)},
+                      {"clipped", b.clipped}});
   }
   return nlohmann::ordered_json{{"labels", labels}}.dump(1) + "\n";
 }

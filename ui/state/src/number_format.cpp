@@ -86,10 +86,11 @@ std::string keep_expressions_together(const std::string& text) {
     const bool space = text[i] == ' ';
     auto starts = [&](std::size_t at, const char* op) { return text.compare(at, std::strlen(op), op) == 0; };
     if (space) {
-      const bool before_op = starts(i + 1, "= ") || starts(i + 1, "≤ ") || starts(i + 1, "≥ ") ||
-                             starts(i + 1, "< ") || starts(i + 1, "> ");
-      const bool after_op = i >= 1 && (text[i - 1] == '=' || text[i - 1] == '<' || text[i - 1] == '>' ||
-                                       (i >= 3 && (text.compare(i - 3, 3, "≤") == 0 || text.compare(i - 3, 3, "≥") == 0)));
+      const bool before_op = starts(i + 1, "= ") || starts(i + 1, "≤ ") || starts(i + 1, "≥ ") || starts(i + 1, "< ") ||
+                             starts(i + 1, "> ");
+      const bool after_op =
+          i >= 1 && (text[i - 1] == '=' || text[i - 1] == '<' || text[i - 1] == '>' ||
+                     (i >= 3 && (text.compare(i - 3, 3, "≤") == 0 || text.compare(i - 3, 3, "≥") == 0)));
       // Before a unit: a digit, a space, then a letter or µ/°/% (e.g. "3.2 N·m").
       const bool before_unit = i >= 1 && std::isdigit(static_cast<unsigned char>(text[i - 1])) && i + 1 < text.size() &&
                                (std::isalpha(static_cast<unsigned char>(text[i + 1])) || starts(i + 1, "%") ||

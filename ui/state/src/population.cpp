@@ -40,8 +40,8 @@ PopulationData compute_population(const DesignState& s, const std::vector<SignOf
     return p;
   }
   for (const SignOffCase& c : cases)
-    if (!c.assessment.solved) {
-      p.message = "subject '" + c.subject + "' at " + c.corner + ": " + c.assessment.failure;
+    if (!c.assessment.solved()) {
+      p.message = "subject '" + c.subject + "' at " + c.corner + ": " + c.assessment.status.message;
       p.overall = Band::Fail;
       return p;
     }

@@ -32,19 +32,26 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 
 const char* to_string(Band b) {
   switch (b) {
-    case Band::Pass: return "pass";
-    case Band::Marginal: return "marginal";
-    case Band::Fail: return "fail";
-    case Band::Info: break;
+    case Band::Pass:
+      return "pass";
+    case Band::Marginal:
+      return "marginal";
+    case Band::Fail:
+      return "fail";
+    case Band::Info:
+      break;
   }
   return "info";
 }
 
 Band band_of(kneering::Verdict v) {
   switch (v) {
-    case kneering::Verdict::Pass: return Band::Pass;
-    case kneering::Verdict::Marginal: return Band::Marginal;
-    case kneering::Verdict::Fail: break;
+    case kneering::Verdict::Pass:
+      return Band::Pass;
+    case kneering::Verdict::Marginal:
+      return Band::Marginal;
+    case kneering::Verdict::Fail:
+      break;
   }
   return Band::Fail;
 }
@@ -84,8 +91,8 @@ VerdictData verdict_from(const DesignAssessment& a, double theta_step_deg) {
   const std::string range = "θ " + fmt("%g", rad_to_deg(a.rows.front().theta)) + "–" +
                             fmt("%g", rad_to_deg(a.rows.back().theta)) + "° by " + fmt("%g", theta_step_deg) + "°";
   const std::string target = factor(a.safety_target);
-  const std::string bands = "Bands (MODEL.md §8): pass n ≥ " + target + " (target), marginal 1 ≤ n < " + target +
-                            ", fail n < 1.";
+  const std::string bands =
+      "Bands (MODEL.md §8): pass n ≥ " + target + " (target), marginal 1 ≤ n < " + target + ", fail n < 1.";
   for (const Criterion& c : a.criteria) {
     VerdictRow r;
     r.band = band_of(c.verdict);
@@ -93,9 +100,10 @@ VerdictData verdict_from(const DesignAssessment& a, double theta_step_deg) {
     if (c.name == "strength") {
       r.key = "strength";
       r.criterion = "Strength";
-      r.value = "n_y = " + factor(a.yield_safety_factor) + " at θ = " + fmt("%.0f", rad_to_deg(a.theta_at_min_yield_sf)) +
-                "°; θ_max,safe = " +
-                (std::isfinite(a.theta_max_safe) ? fmt("%.0f", rad_to_deg(a.theta_max_safe)) + "°" : std::string("none"));
+      r.value =
+          "n_y = " + factor(a.yield_safety_factor) + " at θ = " + fmt("%.0f", rad_to_deg(a.theta_at_min_yield_sf)) +
+          "°; θ_max,safe = " +
+          (std::isfinite(a.theta_max_safe) ? fmt("%.0f", rad_to_deg(a.theta_max_safe)) + "°" : std::string("none"));
       r.how = "Yield safety factor n_y = σ_y / peak von Mises bound √(σ² + 3τ²) over the ring, minimum over " + range +
               " (σ_y = " + fmt("%.0f", a.design.material.yield * 1e-6) + " MPa, peak " +
               fmt("%.0f", a.peak_von_mises * 1e-6) + " MPa). θ_max,safe: the largest θ with n_y ≥ target. " + bands;
@@ -103,18 +111,21 @@ VerdictData verdict_from(const DesignAssessment& a, double theta_step_deg) {
       r.key = "fatigue";
       r.criterion = "Fatigue";
       r.value = "n_f = " + factor(a.fatigue_safety_factor);
-      r.how = "Flexion cycle " + range + " and back: the peak von Mises history, rainflow-counted (ASTM E1049), "
+      r.how = "Flexion cycle " + range +
+              " and back: the peak von Mises history, rainflow-counted (ASTM E1049), "
               "Goodman σ_a/σ_e + σ_m/σ_u = 1/n_f for the worst cycle (σ_e = " +
-              fmt("%.0f", a.design.material.endurance * 1e-6) + " MPa, σ_u = " +
-              fmt("%.0f", a.design.material.ultimate * 1e-6) + " MPa). " + bands;
+              fmt("%.0f", a.design.material.endurance * 1e-6) +
+              " MPa, σ_u = " + fmt("%.0f", a.design.material.ultimate * 1e-6) + " MPa). " + bands;
     } else if (c.name == "validity") {
       r.key = "validity";
       r.criterion = "Model validity";
-      r.value = a.warnings.empty() ? std::string("no warning")
-                                   : std::to_string(a.warnings.size()) + (a.warnings.size() == 1 ? " warning" : " warnings");
+      r.value = a.warnings.empty()
+                    ? std::string("no warning")
+                    : std::to_string(a.warnings.size()) + (a.warnings.size() == 1 ? " warning" : " warnings");
       r.value += "; R/b = " + sig(3, a.design.R / a.design.b) + ", strain " + sig(2, 100 * a.peak_strain) + " %";
       r.how = "Rod-model validity (MODEL.md §8): warns when R/b < 10 (curved beam: Winkler inner-fibre factor " +
-              fmt("%.3f", a.winkler_factor) + "), when the peak strain σ/E exceeds 1 %, or when b/h is outside the "
+              fmt("%.3f", a.winkler_factor) +
+              "), when the peak strain σ/E exceeds 1 %, or when b/h is outside the "
               "range the torsion formula was checked on.";
       for (const ValidityWarning& w : a.warnings) r.how += "\n• " + w.message;
     } else if (c.name == "sensor") {
@@ -124,13 +135,18 @@ VerdictData verdict_from(const DesignAssessment& a, double theta_step_deg) {
       const double at30 = rad_to_deg(angle_resolution_at(a, deg_to_rad(30.0)));
       r.value = std::string(a.monotonic ? "monotonic" : "NOT monotonic");
       if (std::isfinite(at30)) r.value += ", δθ = " + sig(2, at30) + "° at 30°";
-      if (a.dead_zone_rows > 0) r.value += ", dead zone to " + fmt("%.0f", rad_to_deg(a.dead_zone_end)) + "°";
-      else r.value += ", no dead zone";
-      r.how = "Calibration X_e(θ) over " + range + ": strictly monotonic?, smallest sensitivity |dX_e/dθ| (central "
+      if (a.dead_zone_rows > 0)
+        r.value += ", dead zone to " + fmt("%.0f", rad_to_deg(a.dead_zone_end)) + "°";
+      else
+        r.value += ", no dead zone";
+      r.how = "Calibration X_e(θ) over " + range +
+              ": strictly monotonic?, smallest sensitivity |dX_e/dθ| (central "
               "difference of converged solves), angle resolution δθ = δ / |dX_e/dθ| for a sensor of δ = " +
-              fmt("%g", m_to_mm(a.sensor_resolution)) + " mm, and the dead zone near full extension where δθ > 1°. "
-              "Smallest |dX_e/dθ| = " + sig(3, mm_per_deg) + " mm/° at θ = " +
-              fmt("%.0f", rad_to_deg(a.theta_min_sensitivity)) + "°. Fails if X_e(θ) is not strictly monotonic.";
+              fmt("%g", m_to_mm(a.sensor_resolution)) +
+              " mm, and the dead zone near full extension where δθ > 1°. "
+              "Smallest |dX_e/dθ| = " +
+              sig(3, mm_per_deg) + " mm/° at θ = " + fmt("%.0f", rad_to_deg(a.theta_min_sensitivity)) +
+              "°. Fails if X_e(θ) is not strictly monotonic.";
     } else {
       r.key = "burden";
       r.criterion = "Wearer burden";
@@ -138,8 +154,8 @@ VerdictData verdict_from(const DesignAssessment& a, double theta_step_deg) {
       r.value = "|Δτ_a| ≤ " + sig(3, a.max_d_tau_a) + " N·m (" + sig(2, a.pct_tau_a) + " %), |Δf_n| ≤ " +
                 sig(3, a.max_d_f_n) + " N";
       r.how = "Largest change due to the ring over " + range + ": |τ_a − τ_a,noring| = " + sig(3, a.max_d_tau_a) +
-              " N·m (" + sig(2, a.pct_tau_a) + " % of the peak), |f_n − f_n,noring| = " + sig(3, a.max_d_f_n) +
-              " N (" + sig(2, a.pct_f_n) + " %), |f_θ − f_θ,noring| = " + sig(3, a.max_d_f_theta) + " N (" +
+              " N·m (" + sig(2, a.pct_tau_a) + " % of the peak), |f_n − f_n,noring| = " + sig(3, a.max_d_f_n) + " N (" +
+              sig(2, a.pct_f_n) + " %), |f_θ − f_θ,noring| = " + sig(3, a.max_d_f_theta) + " N (" +
               sig(2, a.pct_f_theta) + " %), inverse dynamics (6a-c).";
     }
     if (!c.in_verdict) r.how += "\n(Shown for information: not part of the overall verdict.)";
@@ -172,11 +188,11 @@ VerdictData tolerance_verdict(const DesignState& s, const AssessOptions& options
   });
   if (static_cast<int>(cases.size()) < total_cases) {
     DesignAssessment cancelled;
-    cancelled.failure = "cancelled";
+    cancelled.status = {SolveOutcome::Cancelled, "cancelled"};
     return verdict_from(cancelled, s.review.theta_step_deg);
   }
   for (const SignOffCase& c : cases)
-    if (!c.assessment.solved) {
+    if (!c.assessment.solved()) {
       VerdictData v = verdict_from(c.assessment, s.review.theta_step_deg);
       v.message = "corner " + c.corner + ": " + v.message;
       return v;
@@ -214,7 +230,6 @@ DesignSpaceGrid design_space_grid() {
   return g;
 }
 
-
 DesignSpace compute_design_space(const DesignState& s, const ReviewProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
   s.validate();
@@ -243,9 +258,8 @@ DesignSpace compute_design_space(const DesignState& s, const ReviewProgress& pro
   options.solver = s.shooting_options();
   options.jobs = 1;
   const int total = static_cast<int>(m.cells.size());
-  const ExploreResult r = explore_design_space(grid, options, [&](int done, int) {
-    return !progress || progress(done, total);
-  });
+  const ExploreResult r =
+      explore_design_space(grid, options, [&](int done, int) { return !progress || progress(done, total); });
   m.cancelled = r.cancelled;
   // Designs come in the order aspect, h (material and R fixed).
   const std::size_t nh = m.grid.h_mm.size(), na = m.grid.aspects.size();

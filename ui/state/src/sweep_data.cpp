@@ -45,12 +45,12 @@ SweepData compute_sweep(const DesignState& s, const SweepProgress& progress) {
     if (progress && !progress(done, total)) cancelled = true;
     return !cancelled;
   });
-  const double EI33_over_R = s.material_value().E * (mm_to_m(s.h_mm) * std::pow(mm_to_m(s.b_mm()), 3) / 12.0) /
-                             mm_to_m(s.R_mm);
+  const double EI33_over_R =
+      s.material_value().E * (mm_to_m(s.h_mm) * std::pow(mm_to_m(s.b_mm()), 3) / 12.0) / mm_to_m(s.R_mm);
   for (const RingSolution& r : ring) {
     if (!r.summary.IsSolutionUsable()) {
-      d.message = "ring sweep stopped at theta = " + format_number(rad_to_deg(r.theta)) +
-                  " deg: " + r.summary.BriefReport();
+      d.message =
+          "ring sweep stopped at theta = " + format_number(rad_to_deg(r.theta)) + " deg: " + r.summary.BriefReport();
       break;
     }
     d.Mt_Nmm.push_back(r.Mt * 1e3);
@@ -99,9 +99,10 @@ FigureData sweep_figure(const SweepData& d) {
   f.title = "Sweep of the current design";  // the charts say what dashed lines are, per tab
   f.panels.push_back({"Twisting moment", x, "M_t (N mm)", {series("M_t", xr, d.Mt_Nmm)}, false});
   f.panels.push_back({"Calf foot slide", x, "X_e (mm)", {series("X_e", xr, d.Xe_mm)}, false});
-  f.panels.push_back({"Contact position", x, "contact (mm)",
-                      {series("Model 1", d.theta_deg, d.contact_mm[0]),
-                       series("Model 2", d.theta_deg, d.contact_mm[1]),
+  f.panels.push_back({"Contact position",
+                      x,
+                      "contact (mm)",
+                      {series("Model 1", d.theta_deg, d.contact_mm[0]), series("Model 2", d.theta_deg, d.contact_mm[1]),
                        series("Model 3", d.theta_deg, d.contact_mm[2])},
                       false});
   auto with_without = [&](const char* title, const char* y, const std::vector<double>& ring,
@@ -111,21 +112,23 @@ FigureData sweep_figure(const SweepData& d) {
   f.panels.push_back(with_without("Normal force", "f_n (N)", d.f_n_ring, d.f_n_free));
   f.panels.push_back(with_without("Tangential force", "f_theta (N)", d.f_theta_ring, d.f_theta_free));
   f.panels.push_back(with_without("Actuator torque", "tau_a (N m)", d.tau_a_ring, d.tau_a_free));
-  f.panels.push_back({"Peak stress in the ring", x, "stress (MPa)",
+  f.panels.push_back({"Peak stress in the ring",
+                      x,
+                      "stress (MPa)",
                       {series("normal", xr, d.sigma_max_MPa), series("torsional shear", xr, d.tau_max_MPa),
                        series("von Mises bound", xr, d.von_mises_MPa)},
                       false});
   // The material's strengths (MODEL.md §8) as horizontal lines over the grid.
   if (!d.theta_deg.empty()) {
     const std::vector<double> ends{d.theta_deg.front(), d.theta_deg.back()};
-    if (d.yield_MPa) f.panels.back().series.push_back(series("yield sigma_y", ends, {*d.yield_MPa, *d.yield_MPa}, true));
+    if (d.yield_MPa)
+      f.panels.back().series.push_back(series("yield sigma_y", ends, {*d.yield_MPa, *d.yield_MPa}, true));
     if (d.endurance_MPa)
       f.panels.back().series.push_back(series("endurance sigma_e", ends, {*d.endurance_MPa, *d.endurance_MPa}, true));
   }
   // A series of fewer than 2 points cannot be drawn as a line (a sweep that
   // failed at once): leave it out rather than hand the charts an empty line.
-  for (Panel& p : f.panels)
-    std::erase_if(p.series, [](const Series& s) { return s.x.size() < 2; });
+  for (Panel& p : f.panels) std::erase_if(p.series, [](const Series& s) { return s.x.size() < 2; });
   if (!d.message.empty()) f.notes.push_back(d.message);
   return f;
 }
@@ -141,8 +144,8 @@ void write_sweep_csv(const SweepData& d, std::ostream& out) {
   };
   for (std::size_t i = 0; i < d.theta_deg.size(); ++i) {
     out << cell(d.theta_deg[i]);
-    for (const auto* v : {&d.contact_mm[0], &d.contact_mm[1], &d.contact_mm[2], &d.f_n_free, &d.f_theta_free,
-                          &d.tau_a_free})
+    for (const auto* v :
+         {&d.contact_mm[0], &d.contact_mm[1], &d.contact_mm[2], &d.f_n_free, &d.f_theta_free, &d.tau_a_free})
       out << ',' << cell((*v)[i]);
     for (const auto* v : {&d.Mt_Nmm, &d.Mt_norm, &d.Xe_mm, &d.Ye_mm, &d.Ze_mm, &d.f_n_ring, &d.f_theta_ring,
                           &d.tau_a_ring, &d.sigma_max_MPa, &d.tau_max_MPa, &d.von_mises_MPa})

@@ -111,8 +111,10 @@ void AnimationExport::on_stderr() {
   static const QRegularExpression frac("(\\d+)\\s*/\\s*(\\d+)");
   for (const QString& line : lines) {
     const auto m = frac.match(line);
-    if (m.hasMatch()) emit progress(m.captured(1).toInt(), m.captured(2).toInt());
-    else if (!line.trimmed().isEmpty()) log_ += line + "\n";
+    if (m.hasMatch())
+      emit progress(m.captured(1).toInt(), m.captured(2).toInt());
+    else if (!line.trimmed().isEmpty())
+      log_ += line + "\n";
   }
 }
 

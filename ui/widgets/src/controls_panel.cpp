@@ -98,9 +98,12 @@ ControlsPanel::ControlsPanel(QWidget* parent) : QWidget(parent) {
       layout->addWidget(box);
     }
     QWidget* row = build_editor(f);
-    if (f.widget == FieldWidget::Check) form->addRow(row);
-    else if (f.id == "theta") form->addRow(row);  // the group title names θ
-    else form->addRow(str(f.label), row);
+    if (f.widget == FieldWidget::Check)
+      form->addRow(row);
+    else if (f.id == "theta")
+      form->addRow(row);  // the group title names θ
+    else
+      form->addRow(str(f.label), row);
   }
   layout->addStretch(1);
   set_state(DesignState{});
@@ -170,18 +173,22 @@ QWidget* ControlsPanel::number_editor(Binding& b) {
   spin->set_check([this, &f, exponent](double v) -> QString {
     if (!exponent) return str(f.range_error(state_, v));
     if (v != std::round(v) || v < kExponentMin || v > kExponentMax)
-      return tr("%1: N = %2 is out of range [%3, %4] (tolerance 1e-N)").arg(str(f.name)).arg(v).arg(kExponentMin).arg(kExponentMax);
+      return tr("%1: N = %2 is out of range [%3, %4] (tolerance 1e-N)")
+          .arg(str(f.name))
+          .arg(v)
+          .arg(kExponentMin)
+          .arg(kExponentMax);
     return str(f.range_error(state_, tolerance_of(static_cast<int>(v))));
   });
   connect(spin, &FieldSpinBox::refused, this, &ControlsPanel::input_refused);
-  connect(spin, &QDoubleSpinBox::valueChanged, this, [this, &f, exponent](double v) {
-    commit(f, exponent ? tolerance_of(static_cast<int>(std::lround(v))) : v);
-  });
+  connect(spin, &QDoubleSpinBox::valueChanged, this,
+          [this, &f, exponent](double v) { commit(f, exponent ? tolerance_of(static_cast<int>(std::lround(v))) : v); });
   if (f.widget != FieldWidget::SliderSpin) return spin;
   b.slider = new QSlider(Qt::Horizontal);
   b.slider_scale = 1.0 / f.step;
   const auto [lo, hi] = f.range(state_);
-  b.slider->setRange(static_cast<int>(std::lround(lo * b.slider_scale)), static_cast<int>(std::lround(hi * b.slider_scale)));
+  b.slider->setRange(static_cast<int>(std::lround(lo * b.slider_scale)),
+                     static_cast<int>(std::lround(hi * b.slider_scale)));
   b.slider->setToolTip(tip(f.tooltip));
   guard_wheel(b.slider);
   connect(b.slider, &QSlider::sliderPressed, this, [this] {

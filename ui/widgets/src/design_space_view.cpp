@@ -96,7 +96,8 @@ std::optional<std::pair<std::size_t, std::size_t>> DesignSpaceCanvas::cell_at(QP
   if (!p.contains(pt)) return std::nullopt;
   const auto na = grid_.aspects.size(), nh = grid_.h_mm.size();
   const auto ia = std::min(na - 1, static_cast<std::size_t>((pt.x() - p.left()) / p.width() * static_cast<double>(na)));
-  const auto ih = std::min(nh - 1, static_cast<std::size_t>((p.bottom() - pt.y()) / p.height() * static_cast<double>(nh)));
+  const auto ih =
+      std::min(nh - 1, static_cast<std::size_t>((p.bottom() - pt.y()) / p.height() * static_cast<double>(nh)));
   return std::pair{ih, ia};
 }
 
@@ -108,14 +109,17 @@ void DesignSpaceCanvas::paint_cells(QPainter& p) const {
       QColor c(235, 235, 235);  // not computed yet
       if (map_ && ih * na + ia < map_->cells.size()) {
         const state::DesignSpaceCell& cell = map_->at(ih, ia);
-        if (cell.solved) c = safety_color(cell.yield_safety_factor, target);
-        else if (!cell.message.empty()) c = QColor(120, 120, 120);  // failed to solve
+        if (cell.solved)
+          c = safety_color(cell.yield_safety_factor, target);
+        else if (!cell.message.empty())
+          c = QColor(120, 120, 120);  // failed to solve
       }
       p.fillRect(cell_rect(ih, ia), c);
     }
   p.setPen(QPen(QColor(255, 255, 255, 150), 1));
   for (std::size_t ia = 1; ia < na; ++ia) p.drawLine(cell_rect(0, ia).bottomLeft(), cell_rect(nh - 1, ia).topLeft());
-  for (std::size_t ih = 1; ih < nh; ++ih) p.drawLine(cell_rect(ih, 0).bottomLeft(), cell_rect(ih, na - 1).bottomRight());
+  for (std::size_t ih = 1; ih < nh; ++ih)
+    p.drawLine(cell_rect(ih, 0).bottomLeft(), cell_rect(ih, na - 1).bottomRight());
 }
 
 namespace {
@@ -152,9 +156,12 @@ void DesignSpaceCanvas::paint_contours(QPainter& p) const {
   int resolution_index = 0;
   for (const MapContour& c : design_map_contours(safety, resolution, map_->safety_target)) {
     const bool angle = c.kind == MapContourKind::AngleResolution;
-    if (angle) p.setPen(QPen(QColor(20, 60, 160), 1.3, Qt::DotLine, Qt::RoundCap));
-    else if (c.kind == MapContourKind::FailSafety) p.setPen(QPen(QColor(120, 0, 20), 2.5, Qt::SolidLine, Qt::RoundCap));
-    else p.setPen(QPen(QColor(0, 80, 30), 2.5, Qt::DashLine, Qt::RoundCap));
+    if (angle)
+      p.setPen(QPen(QColor(20, 60, 160), 1.3, Qt::DotLine, Qt::RoundCap));
+    else if (c.kind == MapContourKind::FailSafety)
+      p.setPen(QPen(QColor(120, 0, 20), 2.5, Qt::SolidLine, Qt::RoundCap));
+    else
+      p.setPen(QPen(QColor(0, 80, 30), 2.5, Qt::DashLine, Qt::RoundCap));
     // Labels of the angle resolution staggered over the upper half (away from
     // the n_y contours near the bottom), one per half of the plot.
     const double label_y = plot.top() + plot.height() * (0.15 + 0.15 * resolution_index);
@@ -358,10 +365,11 @@ DesignSpaceView::DesignSpaceView(QWidget* parent) : QWidget(parent), runner_(new
     const state::DesignSpaceGrid g = map_ ? map_->grid : state::design_space_grid();
     emit design_chosen(g.aspects[ia], g.h_mm[ih]);
   });
-  setToolTip(tr("Every design of the current material and R over b/h × h, coloured by the yield safety factor "
-                "n_y over the review's θ range; solid line n_y = 1 (fail below), dashed n_y = target (pass above), "
-                "blue dotted lines the angle resolution at 30° (labelled in degrees). "
-                "The ring marks the current design; click a cell to load it."));
+  setToolTip(
+      tr("Every design of the current material and R over b/h × h, coloured by the yield safety factor "
+         "n_y over the review's θ range; solid line n_y = 1 (fail below), dashed n_y = target (pass above), "
+         "blue dotted lines the angle resolution at 30° (labelled in degrees). "
+         "The ring marks the current design; click a cell to load it."));
 }
 
 DesignSpaceView::~DesignSpaceView() = default;
@@ -371,13 +379,14 @@ void DesignSpaceView::set_state(const state::DesignState& s) {
   canvas_->set_current(s.aspect, s.h_mm);
   stale_ = !map_state_ || !state::same_design_space(*map_state_, s);
   canvas_->set_stale(stale_);
-  title_->setText(tr("<b>Design space</b> of %1, R = %2 mm, θ %3–%4°: yield safety factor n_y (colour); solid line "
-                     "n_y = 1, dashed n_y = %5 (target), blue dotted: angle resolution at 30°. Click a cell to load it.")
-                      .arg(QString::fromStdString(s.material))
-                      .arg(s.R_mm)
-                      .arg(s.review.theta_min_deg)
-                      .arg(s.review.theta_max_deg)
-                      .arg(s.review.safety_target));
+  title_->setText(
+      tr("<b>Design space</b> of %1, R = %2 mm, θ %3–%4°: yield safety factor n_y (colour); solid line "
+         "n_y = 1, dashed n_y = %5 (target), blue dotted: angle resolution at 30°. Click a cell to load it.")
+          .arg(QString::fromStdString(s.material))
+          .arg(s.R_mm)
+          .arg(s.review.theta_min_deg)
+          .arg(s.review.theta_max_deg)
+          .arg(s.review.safety_target));
   if (!stale_ || !isVisible()) return;
   if (requested_ && state::same_design_space(*requested_, s) && busy()) return;
   requested_ = s;
@@ -408,7 +417,9 @@ bool DesignSpaceView::busy() const { return debounce_->isActive() || runner_->ru
 
 bool DesignSpaceView::up_to_date() const { return !stale_ && map_ && map_->complete(); }
 
-QRect DesignSpaceView::cell_rect(std::size_t i_h, std::size_t i_aspect) const { return canvas_->cell_rect(i_h, i_aspect); }
+QRect DesignSpaceView::cell_rect(std::size_t i_h, std::size_t i_aspect) const {
+  return canvas_->cell_rect(i_h, i_aspect);
+}
 
 QString DesignSpaceView::status_text() const { return status_->text(); }
 
@@ -444,10 +455,14 @@ void DesignSpaceView::on_finished(std::shared_ptr<const state::DesignSpace> m, c
   canvas_->set_stale(stale_);
   int pass = 0, marginal = 0, fail = 0, failed = 0;
   for (const state::DesignSpaceCell& c : m->cells) {
-    if (!c.solved) failed += c.message.empty() ? 0 : 1;
-    else if (c.band == state::Band::Pass) ++pass;
-    else if (c.band == state::Band::Marginal) ++marginal;
-    else ++fail;
+    if (!c.solved)
+      failed += c.message.empty() ? 0 : 1;
+    else if (c.band == state::Band::Pass)
+      ++pass;
+    else if (c.band == state::Band::Marginal)
+      ++marginal;
+    else
+      ++fail;
   }
   QString text = tr("%1 designs in %2 s: %3 pass, %4 marginal, %5 fail")
                      .arg(m->done)

@@ -21,22 +21,21 @@ void run_cli(QWidget* parent, const QString& title, const QStringList& args, con
   auto* process = new QProcess(parent);
   process->setProcessChannelMode(QProcess::SeparateChannels);
   process->setStandardOutputFile(QProcess::nullDevice());
-  auto* dialog = new QProgressDialog(QObject::tr("Writing %1…").arg(QFileInfo(out).fileName()),
-                                     QObject::tr("Cancel"), 0, 0, parent);
+  auto* dialog = new QProgressDialog(QObject::tr("Writing %1…").arg(QFileInfo(out).fileName()), QObject::tr("Cancel"),
+                                     0, 0, parent);
   dialog->setWindowTitle(title);
   dialog->setWindowModality(Qt::NonModal);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   dialog->setMinimumDuration(0);
   QObject::connect(dialog, &QProgressDialog::canceled, process, &QProcess::kill);
-  QObject::connect(process, &QProcess::finished, parent,
-                   [=](int code, QProcess::ExitStatus status) {
-                     const QString err = QString::fromUtf8(process->readAllStandardError()).trimmed();
-                     dialog->close();
-                     process->deleteLater();
-                     if (status == QProcess::NormalExit && code == 0) return;
-                     if (status != QProcess::NormalExit) return;  // cancelled
-                     QMessageBox::warning(parent, title, err.isEmpty() ? QObject::tr("kneering-cli failed") : err);
-                   });
+  QObject::connect(process, &QProcess::finished, parent, [=](int code, QProcess::ExitStatus status) {
+    const QString err = QString::fromUtf8(process->readAllStandardError()).trimmed();
+    dialog->close();
+    process->deleteLater();
+    if (status == QProcess::NormalExit && code == 0) return;
+    if (status != QProcess::NormalExit) return;  // cancelled
+    QMessageBox::warning(parent, title, err.isEmpty() ? QObject::tr("kneering-cli failed") : err);
+  });
   QObject::connect(process, &QProcess::errorOccurred, parent, [=](QProcess::ProcessError e) {
     if (e != QProcess::FailedToStart) return;
     dialog->close();
@@ -60,8 +59,8 @@ QStringList review_cli_options(const state::DesignState& s) {
     a << all[i];
   }
   if (s.material == "custom") {
-    a << "--yield-mpa" << num(s.custom.yield_mpa) << "--ultimate-mpa" << num(s.custom.ultimate_mpa)
-      << "--endurance-mpa" << num(s.custom.endurance_mpa);
+    a << "--yield-mpa" << num(s.custom.yield_mpa) << "--ultimate-mpa" << num(s.custom.ultimate_mpa) << "--endurance-mpa"
+      << num(s.custom.endurance_mpa);
   } else {
     if (s.strength.yield_mpa) a << "--yield-mpa" << num(*s.strength.yield_mpa);
     if (s.strength.ultimate_mpa) a << "--ultimate-mpa" << num(*s.strength.ultimate_mpa);

@@ -72,8 +72,7 @@ QString FieldSpinBox::problem(const QString& text) const {
   const std::optional<double> v = parse(text);
   if (!v) return tr("'%1' is not a number").arg(strip(text));
   if (check_) return check_(*v);
-  if (*v < minimum() || *v > maximum())
-    return tr("%1 is out of range [%2, %3]").arg(*v).arg(minimum()).arg(maximum());
+  if (*v < minimum() || *v > maximum()) return tr("%1 is out of range [%2, %3]").arg(*v).arg(minimum()).arg(maximum());
   return {};
 }
 
@@ -94,8 +93,8 @@ bool FieldSpinBox::refuse_if_bad() {
 
 void FieldSpinBox::keyPressEvent(QKeyEvent* e) {
   const bool commit = e->key() == Qt::Key_Return || e->key() == Qt::Key_Enter;
-  if (commit && refuse_if_bad()) return;  // kept as typed, not applied
-  if (commit) set_refused(false);  // applying may refuse it again (b > R after a new h)
+  if (commit && refuse_if_bad()) return;         // kept as typed, not applied
+  if (commit) set_refused(false);                // applying may refuse it again (b > R after a new h)
   if (e->key() == Qt::Key_Escape && refused_) {  // back to the applied value
     lineEdit()->setText(textFromValue(value()));
     set_refused(false);

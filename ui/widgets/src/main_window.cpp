@@ -12,10 +12,10 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabBar>
-#include <QVBoxLayout>
-#include <algorithm>
 #include <QTimer>
 #include <QToolButton>
+#include <QVBoxLayout>
+#include <algorithm>
 
 #include "kneering/common/errors.hpp"
 #include "kneering/state/number_format.hpp"
@@ -27,17 +27,18 @@
 #include "kneering/widgets/readouts_panel.hpp"
 #include "kneering/widgets/ring_view.hpp"
 #include "kneering/widgets/sign_off_panel.hpp"
-#include "kneering/widgets/timeline_bar.hpp"
 #include "kneering/widgets/theme.hpp"
+#include "kneering/widgets/timeline_bar.hpp"
 #include "kneering/widgets/verdict_panel.hpp"
 
 namespace kneering::widgets {
 
 namespace {
-constexpr int kSweepDebounceMs = 250;    // a sweep starts when the design has been still this long
-constexpr int kMarkerIntervalMs = 100;   // the plots' marker moves at most 10 times a second (a plot frame costs about one view frame)
-constexpr int kProgressAfterMs = 300;    // show the progress bar only for sweeps longer than this
-constexpr double kSceneFontScale = 0.75; // scene labels are sized for 1600 x 1000 images; the view is ~600 px
+constexpr int kSweepDebounceMs = 250;  // a sweep starts when the design has been still this long
+constexpr int kMarkerIntervalMs =
+    100;  // the plots' marker moves at most 10 times a second (a plot frame costs about one view frame)
+constexpr int kProgressAfterMs = 300;     // show the progress bar only for sweeps longer than this
+constexpr double kSceneFontScale = 0.75;  // scene labels are sized for 1600 x 1000 images; the view is ~600 px
 constexpr auto kDockFeatures = QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
                                QDockWidget::DockWidgetClosable;  // closable: View menu toggles
 
@@ -62,9 +63,9 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   view_ = new RingView;
   view_->setObjectName("ring_view");
   build_docks();
-  build_review_docks();  // verdict, design space (main_window_review.cpp)
+  build_review_docks();    // verdict, design space (main_window_review.cpp)
   build_sign_off_docks();  // subject, tolerances, population (main_window_sign_off.cpp)
-  build_central();  // the views, the timeline (main_window_playback.cpp)
+  build_central();         // the views, the timeline (main_window_playback.cpp)
   build_status_bar();
   build_menus();
 
@@ -330,8 +331,8 @@ bool MainWindow::idle() const {
   const bool drawn = (!last_good_ || !view_->isVisible() || view_->framesRendered() > frames_at_result_) &&
                      (!plots_->isVisible() || plots_->drawn()) && knee_view_drawn();
   const bool pinned_idle = !pin_sweeper_ || (!pin_sweeper_->running() && !verdict_a_->busy());
-  return solved && drawn && !sweeper_->running() && !sweep_timer_->isActive() && !verdict_->busy() &&
-         !space_->busy() && pinned_idle;
+  return solved && drawn && !sweeper_->running() && !sweep_timer_->isActive() && !verdict_->busy() && !space_->busy() &&
+         pinned_idle;
 }
 
 bool MainWindow::wait_until_idle(int timeout_ms) {

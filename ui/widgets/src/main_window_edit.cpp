@@ -197,7 +197,8 @@ void MainWindow::enable_autosave(const QString& dir, AskRestore ask) {
     const bool yes = ask ? ask(when)
                          : QMessageBox::question(this, tr("Restore session"),
                                                  tr("kneering did not exit cleanly. Restore the session "
-                                                    "saved automatically at %1?").arg(when)) == QMessageBox::Yes;
+                                                    "saved automatically at %1?")
+                                                     .arg(when)) == QMessageBox::Yes;
     QString error;
     const std::optional<state::Session> s = yes ? read_session_file(saved.filePath(), &error) : std::nullopt;
     if (s) {
@@ -241,10 +242,13 @@ void MainWindow::add_recent_motion(const QString& path) {
   }
   recent_motions_menu_->clear();
   for (const QString& p : recent_motions_) {
-    recent_motions_menu_->addAction(QFileInfo(p).fileName(), this, [this, p] {
-      QString error;
-      if (!open_motion(p, &error)) QMessageBox::warning(this, tr("Open motion"), error);
-    })->setToolTip(p);
+    recent_motions_menu_
+        ->addAction(QFileInfo(p).fileName(), this,
+                    [this, p] {
+                      QString error;
+                      if (!open_motion(p, &error)) QMessageBox::warning(this, tr("Open motion"), error);
+                    })
+        ->setToolTip(p);
   }
   recent_motions_menu_->setEnabled(!recent_motions_.isEmpty());
 }

@@ -28,8 +28,8 @@
 namespace kneering::widgets {
 
 namespace {
-constexpr int kBusyAfterMs = 300;     // a computation longer than this shows that it runs
-constexpr int kBusyTickMs = 100;      // the elapsed time's refresh
+constexpr int kBusyAfterMs = 300;  // a computation longer than this shows that it runs
+constexpr int kBusyTickMs = 100;   // the elapsed time's refresh
 constexpr double kDimmedOpacity = 0.45;
 }  // namespace
 

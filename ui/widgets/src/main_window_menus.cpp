@@ -15,9 +15,9 @@
 
 #include "kneering/common/errors.hpp"
 #include "kneering/state/design_state_json.hpp"
-#include "kneering/widgets/glossary.hpp"
 #include "kneering/widgets/controls_panel.hpp"
 #include "kneering/widgets/document_export.hpp"
+#include "kneering/widgets/glossary.hpp"
 #include "kneering/widgets/main_window.hpp"
 #include "kneering/widgets/ring_view.hpp"
 #include "kneering/widgets/session_io.hpp"
@@ -80,8 +80,10 @@ bool MainWindow::load_session(const QString& path, QString* error) {
   const std::optional<state::Session> s = read_session_file(path, error);
   if (!s) return false;
   set_state(s->current);
-  if (s->pinned) pin(*s->pinned);
-  else unpin_design();
+  if (s->pinned)
+    pin(*s->pinned);
+  else
+    unpin_design();
   add_recent(path);
   return true;
 }
@@ -143,10 +145,13 @@ void MainWindow::add_recent(const QString& path) {
 void MainWindow::rebuild_recent_menu() {
   recent_menu_->clear();
   for (const QString& path : recent_) {
-    recent_menu_->addAction(QFileInfo(path).fileName(), this, [this, path] {
-      QString error;
-      if (!load_session(path, &error)) QMessageBox::warning(this, tr("Open session"), error);
-    })->setToolTip(path);
+    recent_menu_
+        ->addAction(QFileInfo(path).fileName(), this,
+                    [this, path] {
+                      QString error;
+                      if (!load_session(path, &error)) QMessageBox::warning(this, tr("Open session"), error);
+                    })
+        ->setToolTip(path);
   }
   recent_menu_->setEnabled(!recent_.isEmpty());
 }

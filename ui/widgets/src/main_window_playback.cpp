@@ -3,6 +3,7 @@
 // (docs/GUI.md §Playback, §Presentation mode, §Animations).
 #include <QAction>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -11,7 +12,6 @@
 #include <QProgressDialog>
 #include <QSignalBlocker>
 #include <QSlider>
-#include <QDoubleSpinBox>
 #include <QStatusBar>
 #include <QTimer>
 #include <algorithm>
@@ -35,7 +35,7 @@ namespace kneering::widgets {
 
 namespace {
 constexpr double kPresentationFontFactor = 1.5;
-constexpr double kKneeFontScale = 0.75;    // as the ring view's labels (main_window.cpp)
+constexpr double kKneeFontScale = 0.75;  // as the ring view's labels (main_window.cpp)
 const char* kMotionFilter = "Motions (*.mot *.sto *.csv);;All files (*)";
 
 // The paper's constant rate for the cycle (MODEL.md §4, ω = 1.57 rad/s): at
@@ -137,7 +137,7 @@ void MainWindow::on_controls_changed(state::DesignState s) {
   s.subject = state_.subject;  // not in the Design controls: the Subject dock's (main_window_sign_off.cpp)
   s.tolerances = state_.tolerances;
   if (playback_->playing() && s.theta_deg != state_.theta_deg) playback_->pause();  // the user took the slider
-  record_edit(state_, s);  // undo step (main_window_edit.cpp)
+  record_edit(state_, s);                                                           // undo step (main_window_edit.cpp)
   on_state_changed(s);
 }
 
@@ -212,28 +212,26 @@ void MainWindow::update_knee_view() {
   auto mm = [](double m) { return QString::number(m * 1e3, 'f', 1); };
   QString knee;
   switch (r.state.knee_model) {
-    case KneeModel::Pin: knee = tr("pin joint: the shank turns about a fixed axis, no rolling, no sliding"); break;
+    case KneeModel::Pin:
+      knee = tr("pin joint: the shank turns about a fixed axis, no rolling, no sliding");
+      break;
     case KneeModel::Rolling:
       knee = tr("Model 2: the femur rolls %1 mm on the tibia without sliding").arg(mm(k.s_roll));
       break;
     default:
-      knee = tr("the femur rolls %1 mm on the tibia and slides %2 mm along it")
-                 .arg(mm(k.s_roll))
-                 .arg(mm(k.s_slide));
+      knee = tr("the femur rolls %1 mm on the tibia and slides %2 mm along it").arg(mm(k.s_roll)).arg(mm(k.s_slide));
   }
   // M_t and X_e as the readouts show them (same digits, same units).
-  area_->explanation()->setText(
-      tr("<b>θ = %1°</b> — %2; the ring twists (M_t = %3) and its calf foot slides X_e = %4 "
-         "along the flexion axis: the sensor reading.")
-          .arg(QString::fromStdString(state::format_fixed(r.state.theta_deg, 1)))
-          .arg(knee)
-          .arg(readouts_->text("Mt").toHtmlEscaped())
-          .arg(readouts_->text("Xe").toHtmlEscaped()));
+  area_->explanation()->setText(tr("<b>θ = %1°</b> — %2; the ring twists (M_t = %3) and its calf foot slides X_e = %4 "
+                                   "along the flexion axis: the sensor reading.")
+                                    .arg(QString::fromStdString(state::format_fixed(r.state.theta_deg, 1)))
+                                    .arg(knee)
+                                    .arg(readouts_->text("Mt").toHtmlEscaped())
+                                    .arg(readouts_->text("Xe").toHtmlEscaped()));
 }
 
 bool MainWindow::knee_view_drawn() const {
-  return !knee_view_->isVisible() || !knee_view_->has_input() ||
-         knee_view_->framesRendered() > knee_frames_at_result_;
+  return !knee_view_->isVisible() || !knee_view_->has_input() || knee_view_->framesRendered() > knee_frames_at_result_;
 }
 
 // ---- presentation mode ---------------------------------------------------------
@@ -280,7 +278,7 @@ void MainWindow::apply_presentation() {
   // Chart fonts scale with the rest (ui/scene ChartStyle::font_scale).
   plots_->set_font_scale(on ? kPresentationFontFactor : 1.0);
   timeline_->plots()->set_font_scale(on ? kPresentationFontFactor : 1.0);
-  fit_docks_to_fonts();  // the readouts never cut on the right
+  fit_docks_to_fonts();                                          // the readouts never cut on the right
   QTimer::singleShot(0, this, &MainWindow::fit_docks_to_fonts);  // once the new font's layouts are computed
   show_scene();
 }
@@ -310,9 +308,8 @@ bool MainWindow::start_animation_export(const QString& path, QString* error, con
 
 void MainWindow::export_animation_dialog() {
   if (export_ && export_->running()) return;
-  const QString path = QFileDialog::getSaveFileName(
-      this, tr("Export animation"), "kneering-animation.ogv",
-      tr("Ogg/Theora video (*.ogv);;Folder of PNG frames (*)"));
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export animation"), "kneering-animation.ogv",
+                                                    tr("Ogg/Theora video (*.ogv);;Folder of PNG frames (*)"));
   if (path.isEmpty()) return;
   QString error;
   if (!start_animation_export(path, &error)) return void(QMessageBox::warning(this, tr("Export animation"), error));
@@ -327,9 +324,12 @@ void MainWindow::export_animation_dialog() {
   });
   connect(export_, &AnimationExport::finished, dialog, [this, dialog](bool ok, const QString& message) {
     dialog->close();
-    if (ok) statusBar()->showMessage(tr("Animation written: %1").arg(message), 8000);
-    else if (export_->outcome() == ExportOutcome::Cancelled) statusBar()->showMessage(tr("Animation export cancelled"), 5000);
-    else QMessageBox::warning(this, tr("Export animation"), message);
+    if (ok)
+      statusBar()->showMessage(tr("Animation written: %1").arg(message), 8000);
+    else if (export_->outcome() == ExportOutcome::Cancelled)
+      statusBar()->showMessage(tr("Animation export cancelled"), 5000);
+    else
+      QMessageBox::warning(this, tr("Export animation"), message);
   });
   dialog->show();
 }

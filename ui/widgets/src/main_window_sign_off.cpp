@@ -42,9 +42,8 @@ void MainWindow::build_sign_off_docks() {
                      QDockWidget::DockWidgetClosable);
   addDockWidget(Qt::BottomDockWidgetArea, pdock);
   if (QDockWidget* plots = findChild<QDockWidget*>("dock_plots")) tabifyDockWidget(plots, pdock);
-  connect(population_, &PopulationPanel::subject_chosen, this, [this](const Subject& who) {
-    on_state_changed(state::with_subject(state_, who));
-  });
+  connect(population_, &PopulationPanel::subject_chosen, this,
+          [this](const Subject& who) { on_state_changed(state::with_subject(state_, who)); });
   connect(population_, &PopulationPanel::population_shown, this,
           [this] { verdict_->set_population_note(population_->governing_note()); });
 }

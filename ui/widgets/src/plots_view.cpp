@@ -16,7 +16,7 @@ namespace kneering::widgets {
 namespace {
 constexpr double kFontScale = 0.7;  // the charts' fonts are sized for 1600 px images; the dock is ~650 px
 constexpr int kSettleRenders = 5;   // at most this many renders of a rebuilt figure to a stable layout
-}
+}  // namespace
 
 struct PlotsView::Impl {
   vtkNew<vtkRenderer> renderer;
@@ -33,8 +33,9 @@ PlotsView::PlotsView(QWidget* parent) : VtkGlWidget(parent), impl_(std::make_uni
   // (ui/scene/src/chart_panel.hpp): a rebuilt figure is drawn again until its
   // layout stops changing.
   connect(this, &VtkGlWidget::rendered, this, &PlotsView::settle);
-  setToolTip(tr("Sweep of the current design over 0-120 deg; the vertical line is the current theta. "
-                "Solid: with the ring, dashed: without."));
+  setToolTip(
+      tr("Sweep of the current design over 0-120 deg; the vertical line is the current theta. "
+         "Solid: with the ring, dashed: without."));
 }
 
 PlotsView::~PlotsView() = default;
@@ -87,10 +88,14 @@ void PlotsView::set_min_panel_size(int width_px, int height_px) {
 void PlotsView::set_dark(bool dark) {
   if (dark == dark_) return;
   dark_ = dark;
-  if (dark) impl_->renderer->SetBackground(0.11, 0.12, 0.14);  // as scene::apply_dark_background
-  else impl_->renderer->SetBackground(1, 1, 1);
-  if (fig_) rebuild();
-  else requestRender();
+  if (dark)
+    impl_->renderer->SetBackground(0.11, 0.12, 0.14);  // as scene::apply_dark_background
+  else
+    impl_->renderer->SetBackground(1, 1, 1);
+  if (fig_)
+    rebuild();
+  else
+    requestRender();
 }
 
 void PlotsView::set_font_scale(double scale) {
@@ -101,7 +106,7 @@ void PlotsView::set_font_scale(double scale) {
 
 int PlotsView::columns_for(int width, int n) const {
   n = std::max(1, n);
-  if (n <= 3) return n;  // one row: the dock is wide and low
+  if (n <= 3) return n;                       // one row: the dock is wide and low
   if (min_panel_w_ <= 0) return (n + 1) / 2;  // two rows
   return std::clamp(width / min_panel_w_, 1, 4);
 }
@@ -109,9 +114,8 @@ int PlotsView::columns_for(int width, int n) const {
 std::size_t PlotsView::visible_count() const {
   if (!fig_) return 0;
   if (visible_.empty()) return fig_->panels.size();
-  return static_cast<std::size_t>(std::count_if(visible_.begin(), visible_.end(), [&](int i) {
-    return i >= 0 && i < static_cast<int>(fig_->panels.size());
-  }));
+  return static_cast<std::size_t>(std::count_if(
+      visible_.begin(), visible_.end(), [&](int i) { return i >= 0 && i < static_cast<int>(fig_->panels.size()); }));
 }
 
 void PlotsView::resizeEvent(QResizeEvent* e) {

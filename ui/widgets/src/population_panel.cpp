@@ -1,15 +1,15 @@
 #include "kneering/widgets/population_panel.hpp"
 
+#include <QColor>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFont>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
-#include <QColor>
-#include <QFont>
 #include <cmath>
 
 #include "kneering/widgets/review_runner.hpp"
@@ -48,8 +48,8 @@ PopulationPanel::PopulationPanel(QWidget* parent) : QWidget(parent), runner_(new
   layout->addWidget(file_);
   table_ = new QTableWidget(0, 7);
   table_->setObjectName("population_table");
-  table_->setHorizontalHeaderLabels({tr("Subject"), tr("H (m)"), tr("M (kg)"), tr("k"), tr("Verdict"), tr("n_y"),
-                                     tr("n_f")});
+  table_->setHorizontalHeaderLabels(
+      {tr("Subject"), tr("H (m)"), tr("M (kg)"), tr("k"), tr("Verdict"), tr("n_y"), tr("n_f")});
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -68,9 +68,8 @@ PopulationPanel::PopulationPanel(QWidget* parent) : QWidget(parent), runner_(new
   debounce_->setInterval(kDebounceMs);
   connect(debounce_, &QTimer::timeout, this, &PopulationPanel::start);
   connect(open_, &QPushButton::clicked, this, &PopulationPanel::open_dialog);
-  connect(runner_, &ReviewRunner::progress, this, [this](int done, int total) {
-    status_->setText(tr("reviewing… %1/%2 cases").arg(done).arg(total));
-  });
+  connect(runner_, &ReviewRunner::progress, this,
+          [this](int done, int total) { status_->setText(tr("reviewing… %1/%2 cases").arg(done).arg(total)); });
   connect(runner_, &ReviewRunner::finished, this, [this](ReviewResultPtr r, const QString& error) {
     if (!r) {
       status_->setText(tr("Not reviewed: %1").arg(error));
@@ -101,8 +100,13 @@ bool PopulationPanel::load(const QString& path, QString* error) {
   table_->setRowCount(static_cast<int>(subjects_.size()));
   for (int i = 0; i < table_->rowCount(); ++i) {
     const Subject& s = subjects_[i].subject;
-    const QStringList cells{QString::fromStdString(s.name), number(s.height), number(s.body_mass), number(s.k()),
-                            QStringLiteral("…"), QString(), QString()};
+    const QStringList cells{QString::fromStdString(s.name),
+                            number(s.height),
+                            number(s.body_mass),
+                            number(s.k()),
+                            QStringLiteral("…"),
+                            QString(),
+                            QString()};
     for (int c = 0; c < cells.size(); ++c) table_->setItem(i, c, new QTableWidgetItem(cells[c]));
   }
   if (requested_) {
@@ -114,7 +118,8 @@ bool PopulationPanel::load(const QString& path, QString* error) {
 }
 
 void PopulationPanel::open_dialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Load population"), QString(), tr("CSV (*.csv);;All files (*)"));
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Load population"), QString(), tr("CSV (*.csv);;All files (*)"));
   QString error;
   if (!path.isEmpty() && !load(path, &error)) status_->setText(tr("Not loaded: %1").arg(error));
 }
@@ -153,7 +158,8 @@ void PopulationPanel::show_data(std::shared_ptr<const state::PopulationData> d) 
     verdict->setText(band_label(r.band) + (r.over_motion ? tr(" (motion)") : QString()));
     verdict->setToolTip(tr("worst corner: %1").arg(QString::fromStdString(r.worst_corner)));
     const QString style = band_style(r.band);  // "background: #...; color: #...;"
-    const QString bg = style.section("background: ", 1).section(';', 0, 0), fg = style.section("color: ", 1).section(';', 0, 0);
+    const QString bg = style.section("background: ", 1).section(';', 0, 0),
+                  fg = style.section("color: ", 1).section(';', 0, 0);
     verdict->setBackground(QColor(bg));
     verdict->setForeground(QColor(fg));
     table_->item(i, 5)->setText(number(r.yield_safety_factor));

@@ -1,11 +1,10 @@
 #include "kneering/widgets/readouts_panel.hpp"
 
+#include <QEvent>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QLabel>
-#include <QEvent>
 #include <QVBoxLayout>
-
 #include <cmath>
 
 #include "kneering/common/units.hpp"
@@ -21,8 +20,8 @@ QString num(double v, int significant = 4) { return QString::fromStdString(state
 // The tooltip, then the glossary's sentence for the term it shows.
 QString with_term(const QString& tip, const char* key) { return tip + "\n" + glossary_line(key); }
 QString vec(const Eigen::Vector3d& v, double scale, int decimals) {
-  return QStringLiteral("(%1, %2, %3)").arg(fixed(v.x() * scale, decimals), fixed(v.y() * scale, decimals),
-                                            fixed(v.z() * scale, decimals));
+  return QStringLiteral("(%1, %2, %3)")
+      .arg(fixed(v.x() * scale, decimals), fixed(v.y() * scale, decimals), fixed(v.z() * scale, decimals));
 }
 QGridLayout* group(QVBoxLayout* into, const QString& title) {
   auto* g = new QGroupBox(title);
@@ -57,23 +56,28 @@ ReadoutsPanel::ReadoutsPanel(QWidget* parent) : QWidget(parent) {
   add(knee, 2, "f_theta_ring", tr("f_θ"), tr("Tangential joint force along e_θ, N"), 2);
   add(knee, 3, "tau_a_free", tr("τ_a"), tr("Actuator torque about the flexion axis, N·m"));
   add(knee, 3, "tau_a_ring", tr("τ_a"), tr("Actuator torque about the flexion axis, N·m"), 2);
-  add(knee, 4, "contact", tr("contact"), with_term(tr("Contact position of the chosen knee model from the IPTC, mm"), "IPTC"));
-  add(knee, 5, "h_slide", tr("h, s_slide"), with_term(tr("Model 3 clearance h (8) and slide s_slide (7), mm"), "fits8"));
+  add(knee, 4, "contact", tr("contact"),
+      with_term(tr("Contact position of the chosen knee model from the IPTC, mm"), "IPTC"));
+  add(knee, 5, "h_slide", tr("h, s_slide"),
+      with_term(tr("Model 3 clearance h (8) and slide s_slide (7), mm"), "fits8"));
 
   QGridLayout* stress = group(layout, tr("Peak stress along the ring"));
   add(stress, 0, "sigma_max", tr("σ normal"),
-      tr("Largest normal stress, bending + axial, at a corner of the section (docs/MODEL.md §8), MPa; s where it occurs"));
+      tr("Largest normal stress, bending + axial, at a corner of the section (docs/MODEL.md §8), MPa; s where it "
+         "occurs"));
   add(stress, 1, "tau_max", tr("τ torsion"),
       tr("Largest Saint-Venant torsional shear, mid long side, MPa; s where it occurs"));
   add(stress, 2, "von_mises", tr("von Mises ≤"),
       tr("Bound on the von Mises stress, sqrt(σ² + 3τ²), MPa: compare with the yield strength; s where it occurs"));
 
   QGridLayout* strength = group(layout, tr("Material strength (MODEL.md §8)"));
-  add(strength, 0, "yield", tr("σ_y yield"), tr("Yield strength (0.2 % offset) of the material's grade, MPa (docs/MODEL.md §8)"));
+  add(strength, 0, "yield", tr("σ_y yield"),
+      tr("Yield strength (0.2 % offset) of the material's grade, MPa (docs/MODEL.md §8)"));
   add(strength, 1, "ultimate", tr("σ_u ultimate"), tr("Ultimate tensile strength, MPa"));
   add(strength, 2, "endurance", tr("σ_e endurance"), tr("Fatigue (endurance) strength, fully reversed, MPa"));
   add(strength, 3, "n_y_here", tr("n_y at θ"),
-      tr("Yield safety factor at this θ: σ_y / peak von Mises bound (the verdict panel has the minimum over the range)"));
+      tr("Yield safety factor at this θ: σ_y / peak von Mises bound (the verdict panel has the minimum over the "
+         "range)"));
 
   QGridLayout* solver = group(layout, tr("Solver"));
   add(solver, 0, "status", tr("status"), tr("Termination of the multiple-shooting Newton solve"));
@@ -151,7 +155,9 @@ void ReadoutsPanel::show_result(const SolveResult& r) {
   set("tau_a_ring", fixed(r.with_ring.tau_a, 4) + " N·m");
   set("contact", fixed(m_to_mm(r.knee.contact), 3) + " mm");
   set("h_slide", fixed(m_to_mm(r.knee.h), 3) + ", " + fixed(m_to_mm(r.knee.s_slide), 3) + " mm");
-  auto peak = [](double pa, double at_s) { return fixed(pa * 1e-6, 1) + " MPa at s = " + fixed(m_to_mm(at_s), 1) + " mm"; };
+  auto peak = [](double pa, double at_s) {
+    return fixed(pa * 1e-6, 1) + " MPa at s = " + fixed(m_to_mm(at_s), 1) + " mm";
+  };
   set("sigma_max", peak(r.stress.normal.normal, r.stress.normal.s));
   set("tau_max", peak(r.stress.shear.shear, r.stress.shear.s));
   set("von_mises", peak(r.stress.von_mises_bound.von_mises_bound, r.stress.von_mises_bound.s));

@@ -46,19 +46,24 @@ void ReviewRunner::launch(Job job) {
   cancel_ = std::make_shared<std::atomic<bool>>(false);
   auto flag = cancel_;
   QPointer<ReviewRunner> self(this);
-  watcher_->setFuture(QtConcurrent::run(pool_, [job = std::move(job), flag, self]() -> std::pair<ReviewResultPtr, QString> {
-    try {
-      ReviewResultPtr r = job([&](int done, int total) {
-        if (self) QMetaObject::invokeMethod(self, [self, flag, done, total] {
-          if (self && !flag->load()) emit self->progress(done, total);
-        }, Qt::QueuedConnection);
-        return !flag->load();
-      });
-      return {r, QString()};
-    } catch (const std::exception& e) {
-      return {nullptr, QString::fromStdString(e.what())};
-    }
-  }));
+  watcher_->setFuture(
+      QtConcurrent::run(pool_, [job = std::move(job), flag, self]() -> std::pair<ReviewResultPtr, QString> {
+        try {
+          ReviewResultPtr r = job([&](int done, int total) {
+            if (self)
+              QMetaObject::invokeMethod(
+                  self,
+                  [self, flag, done, total] {
+                    if (self && !flag->load()) emit self->progress(done, total);
+                  },
+                  Qt::QueuedConnection);
+            return !flag->load();
+          });
+          return {r, QString()};
+        } catch (const std::exception& e) {
+          return {nullptr, QString::fromStdString(e.what())};
+        }
+      }));
 }
 
 void ReviewRunner::on_done() {

@@ -14,8 +14,9 @@ constexpr double kSceneUnitsPerMetre = 1e3;
 
 RingView::RingView(QWidget* parent) : VtkGlWidget(parent) {
   addRenderer(scene_.renderer());
-  setToolTip(tr("Left drag: orbit · middle drag or Shift+left: pan · wheel or right drag: zoom · "
-                "click the ring: show s and the local loads · r: reset view"));
+  setToolTip(
+      tr("Left drag: orbit · middle drag or Shift+left: pan · wheel or right drag: zoom · "
+         "click the ring: show s and the local loads · r: reset view"));
   connect(this, &VtkGlWidget::clicked, this, &RingView::on_clicked);
   connect(this, &VtkGlWidget::resetRequested, this, &RingView::reset_view);
 }
@@ -26,8 +27,10 @@ void RingView::show_input(const scene::SceneInput& input, const scene::SceneOpti
   scene_.update(input, options);
   // The scene re-syncs every colour from a fresh build on update, so this is
   // applied to the scene's own colours each time (never twice over).
-  if (dark_) scene::apply_dark_background(scene_.renderer());
-  else scene_.renderer()->SetBackground(1.0, 1.0, 1.0);
+  if (dark_)
+    scene::apply_dark_background(scene_.renderer());
+  else
+    scene_.renderer()->SetBackground(1.0, 1.0, 1.0);
   has_input_ = true;
   if (!camera_placed_) {
     scene_.set_camera(preset_);

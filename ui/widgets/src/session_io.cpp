@@ -55,10 +55,10 @@ bool write_session(const QString& path, const state::Session& s, QString* error)
 }
 
 QMessageBox* show_session_error(QWidget* parent, const QString& error) {
-  auto* box = new QMessageBox(QMessageBox::Warning, QObject::tr("Session not loaded"),
-                              QObject::tr("The session was not loaded; the window shows the default design.\n\n%1")
-                                  .arg(error),
-                              QMessageBox::Ok, parent);
+  auto* box =
+      new QMessageBox(QMessageBox::Warning, QObject::tr("Session not loaded"),
+                      QObject::tr("The session was not loaded; the window shows the default design.\n\n%1").arg(error),
+                      QMessageBox::Ok, parent);
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->setObjectName("session_error");
   box->open();  // window-modal, returns at once (no nested event loop)

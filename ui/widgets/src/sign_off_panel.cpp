@@ -34,7 +34,8 @@ SignOffPanel::SignOffPanel(QWidget* parent) : QWidget(parent) {
   name_ = new QLabel(tr("reference (the paper's)"));
   name_->setObjectName("signoff_subject_name");
   wf->addRow(tr("Wearer"), name_);
-  height_ = spin(0.5, 2.5, 0.01, 3, tr(" m"), tr("Height H: r0 = 245.3 mm · H / 1.645 m (MODEL.md §9)"), "signoff_height");
+  height_ =
+      spin(0.5, 2.5, 0.01, 3, tr(" m"), tr("Height H: r0 = 245.3 mm · H / 1.645 m (MODEL.md §9)"), "signoff_height");
   mass_ = spin(10, 300, 0.5, 1, tr(" kg"), tr("Body mass M: lower-leg mass m = 3.62 kg · M / 59.3 kg"), "signoff_mass");
   auto_k_ = new QCheckBox(tr("knee scale = H / 1.645 m"));
   auto_k_->setObjectName("signoff_auto_knee_scale");

@@ -2,8 +2,8 @@
 
 #include <QMetaObject>
 #include <QMutexLocker>
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -12,8 +12,8 @@
 namespace kneering::widgets {
 
 namespace {
-constexpr std::size_t kMaxCached = 512;        // converged solutions kept for warm starts
-constexpr double kContinuationStepDeg = 5.0;   // fallback path from theta = 0 when a direct solve fails
+constexpr std::size_t kMaxCached = 512;       // converged solutions kept for warm starts
+constexpr double kContinuationStepDeg = 5.0;  // fallback path from theta = 0 when a direct solve fails
 
 // Fallback when the direct (warm or cold) solve failed: continuation from
 // theta = 0 to theta in steps of at most kContinuationStepDeg.

@@ -44,9 +44,13 @@ void SweepRunner::launch(const state::DesignState& s) {
   watcher_->setFuture(QtConcurrent::run([s, flag, self]() -> std::pair<SweepDataPtr, QString> {
     try {
       auto data = std::make_shared<state::SweepData>(state::compute_sweep(s, [&](int done, int total) {
-        if (self) QMetaObject::invokeMethod(self, [self, done, total] {
-          if (self) emit self->progress(done, total);
-        }, Qt::QueuedConnection);
+        if (self)
+          QMetaObject::invokeMethod(
+              self,
+              [self, done, total] {
+                if (self) emit self->progress(done, total);
+              },
+              Qt::QueuedConnection);
         return !flag->load();
       }));
       return {data, QString()};

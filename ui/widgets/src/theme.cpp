@@ -64,9 +64,12 @@ class TooltipFilter : public QObject {
 
 QString to_string(Theme t) {
   switch (t) {
-    case Theme::Light: return QStringLiteral("light");
-    case Theme::Dark: return QStringLiteral("dark");
-    case Theme::System: break;
+    case Theme::Light:
+      return QStringLiteral("light");
+    case Theme::Dark:
+      return QStringLiteral("dark");
+    case Theme::System:
+      break;
   }
   return QStringLiteral("system");
 }
@@ -75,9 +78,15 @@ void apply_theme(Theme t) {
   system_palette();  // remembered before the first change
   g_theme = t;
   switch (t) {
-    case Theme::System: QApplication::setPalette(system_palette()); break;
-    case Theme::Light: QApplication::setPalette(QApplication::style()->standardPalette()); break;
-    case Theme::Dark: QApplication::setPalette(dark()); break;
+    case Theme::System:
+      QApplication::setPalette(system_palette());
+      break;
+    case Theme::Light:
+      QApplication::setPalette(QApplication::style()->standardPalette());
+      break;
+    case Theme::Dark:
+      QApplication::setPalette(dark());
+      break;
   }
 }
 

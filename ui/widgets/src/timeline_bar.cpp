@@ -130,9 +130,9 @@ TimelineBar::TimelineBar(Playback* playback, QWidget* parent) : QWidget(parent),
 void TimelineBar::track_changed(const state::SweepData* sweep) {
   const Track& tr = playback_->track();
   title_->setText(tr.is_motion ? QStringLiteral("<b>%1</b>").arg(tr.name.toHtmlEscaped()) : this->tr("Cycle"));
-  title_->setToolTip(tr.is_motion ? this->tr("Motion file %1, %2 samples, dt = %3 s")
-                                        .arg(tr.name).arg(tr.t.size()).arg(tr.dt())
-                                  : this->tr("The built-in flexion cycle at 45 °/s"));
+  title_->setToolTip(tr.is_motion
+                         ? this->tr("Motion file %1, %2 samples, dt = %3 s").arg(tr.name).arg(tr.t.size()).arg(tr.dt())
+                         : this->tr("The built-in flexion cycle at 45 °/s"));
   close_->setVisible(tr.is_motion);
   // With a motion's plots the bar takes its share of the centre (ViewArea:
   // 2 of 5, at most 40 %); the cycle's two rows do not grow.

@@ -1,8 +1,8 @@
 #include "kneering/widgets/verdict_panel.hpp"
 
+#include <QEvent>
 #include <QGridLayout>
 #include <QLabel>
-#include <QEvent>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -29,10 +29,14 @@ const std::pair<const char*, const char*> kRows[] = {{"strength", "Strength"},
 
 QString band_style(state::Band b) {
   switch (b) {
-    case state::Band::Pass: return QStringLiteral("background: #c8e6c9; color: #1b5e20;");
-    case state::Band::Marginal: return QStringLiteral("background: #ffe0b2; color: #a64b00;");
-    case state::Band::Fail: return QStringLiteral("background: #ffcdd2; color: #b71c1c;");
-    case state::Band::Info: break;
+    case state::Band::Pass:
+      return QStringLiteral("background: #c8e6c9; color: #1b5e20;");
+    case state::Band::Marginal:
+      return QStringLiteral("background: #ffe0b2; color: #a64b00;");
+    case state::Band::Fail:
+      return QStringLiteral("background: #ffcdd2; color: #b71c1c;");
+    case state::Band::Info:
+      break;
   }
   return QStringLiteral("background: #eeeeee; color: #424242;");
 }
@@ -50,8 +54,9 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent), runner_(new Revie
   f.setBold(true);
   f.setPointSizeF(f.pointSizeF() * 1.15);
   overall_->setFont(f);
-  overall_->setToolTip(tr("The worst band of the criteria that enter the verdict (MODEL.md §8), over the "
-                          "review's θ range (Design dock: Review)"));
+  overall_->setToolTip(
+      tr("The worst band of the criteria that enter the verdict (MODEL.md §8), over the "
+         "review's θ range (Design dock: Review)"));
   layout->addWidget(overall_);
   grid_ = new QGridLayout;
   grid_->setColumnStretch(1, 1);
@@ -98,9 +103,8 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent), runner_(new Revie
   debounce_->setSingleShot(true);
   debounce_->setInterval(kDebounceMs);
   connect(debounce_, &QTimer::timeout, this, &VerdictPanel::start);
-  connect(runner_, &ReviewRunner::progress, this, [this](int done, int total) {
-    status_->setText(tr("assessing… %1/%2 angles").arg(done).arg(total));
-  });
+  connect(runner_, &ReviewRunner::progress, this,
+          [this](int done, int total) { status_->setText(tr("assessing… %1/%2 angles").arg(done).arg(total)); });
   connect(runner_, &ReviewRunner::finished, this, [this](ReviewResultPtr r, const QString& error) {
     if (!r) return show_error(error);
     const auto a = std::static_pointer_cast<const Assessed>(r);

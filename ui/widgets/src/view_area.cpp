@@ -2,8 +2,8 @@
 
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QTabBar>
 #include <QResizeEvent>
+#include <QTabBar>
 #include <QVBoxLayout>
 #include <algorithm>
 
@@ -67,8 +67,9 @@ void ViewArea::resizeEvent(QResizeEvent* e) {
   QWidget::resizeEvent(e);
   if (timeline_->sizePolicy().verticalPolicy() == QSizePolicy::Expanding)  // a motion's plots
     timeline_->setMaximumHeight(static_cast<int>(0.4 * height()));
-  const int views_h = std::max(1, height() - tabs_->height() - (explanation_->isVisible() ? explanation_->height() : 0) -
-                                      (timeline_->isVisible() ? timeline_->height() : 0));
+  const int views_h =
+      std::max(1, height() - tabs_->height() - (explanation_->isVisible() ? explanation_->height() : 0) -
+                      (timeline_->isVisible() ? timeline_->height() : 0));
   views_->setDirection(5 * width() >= 6 * views_h ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
 }
 

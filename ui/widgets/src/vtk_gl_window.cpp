@@ -29,9 +29,8 @@ VtkGlWindow::VtkGlWindow() : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate) {
   // The interactor asks for a render through RenderEvent; we schedule a repaint.
   interactor_->EnableRenderOff();
   render_request_->SetClientData(this);
-  render_request_->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-    static_cast<VtkGlWindow*>(self)->update();
-  });
+  render_request_->SetCallback(
+      [](vtkObject*, unsigned long, void* self, void*) { static_cast<VtkGlWindow*>(self)->update(); });
   interactor_->AddObserver(vtkCommand::RenderEvent, render_request_);
   hover_timer_.setSingleShot(true);
   hover_timer_.setInterval(kTooltipDelayMs);
@@ -115,8 +114,8 @@ QImage VtkGlWindow::grab() {
 void VtkGlWindow::setEventPosition(const QPointF& pos, Qt::KeyboardModifiers mods, int repeat) {
   const double dpr = devicePixelRatio();
   interactor_->SetEventInformationFlipY(static_cast<int>(pos.x() * dpr), static_cast<int>(pos.y() * dpr),
-                                        (mods & Qt::ControlModifier) ? 1 : 0, (mods & Qt::ShiftModifier) ? 1 : 0,
-                                        0, repeat);
+                                        (mods & Qt::ControlModifier) ? 1 : 0, (mods & Qt::ShiftModifier) ? 1 : 0, 0,
+                                        repeat);
   interactor_->SetAltKey((mods & Qt::AltModifier) ? 1 : 0);
 }
 
@@ -138,10 +137,17 @@ void VtkGlWindow::mousePressEvent(QMouseEvent* e) {
   if (!interactive_) return;
   setEventPosition(e->position(), e->modifiers(), e->type() == QEvent::MouseButtonDblClick ? 1 : 0);
   switch (e->button()) {
-    case Qt::LeftButton: interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent); break;
-    case Qt::MiddleButton: interactor_->InvokeEvent(vtkCommand::MiddleButtonPressEvent); break;
-    case Qt::RightButton: interactor_->InvokeEvent(vtkCommand::RightButtonPressEvent); break;
-    default: break;
+    case Qt::LeftButton:
+      interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+      break;
+    case Qt::MiddleButton:
+      interactor_->InvokeEvent(vtkCommand::MiddleButtonPressEvent);
+      break;
+    case Qt::RightButton:
+      interactor_->InvokeEvent(vtkCommand::RightButtonPressEvent);
+      break;
+    default:
+      break;
   }
 }
 
@@ -160,10 +166,17 @@ void VtkGlWindow::mouseReleaseEvent(QMouseEvent* e) {
   if (interactive_) {
     setEventPosition(e->position(), e->modifiers());
     switch (e->button()) {
-      case Qt::LeftButton: interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent); break;
-      case Qt::MiddleButton: interactor_->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent); break;
-      case Qt::RightButton: interactor_->InvokeEvent(vtkCommand::RightButtonReleaseEvent); break;
-      default: break;
+      case Qt::LeftButton:
+        interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+        break;
+      case Qt::MiddleButton:
+        interactor_->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent);
+        break;
+      case Qt::RightButton:
+        interactor_->InvokeEvent(vtkCommand::RightButtonReleaseEvent);
+        break;
+      default:
+        break;
     }
   }
   if (e->button() == Qt::LeftButton && !dragged_) {

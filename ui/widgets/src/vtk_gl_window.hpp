@@ -4,15 +4,16 @@
 // A window rather than a QOpenGLWidget so that Qt does not compose the whole
 // top-level window through OpenGL on every frame (docs/GUI.md §Performance).
 // Only the GUI thread may use it.
-#include <QOpenGLWindow>
-#include <QPoint>
-#include <QTimer>
-#include <functional>
 #include <vtkCallbackCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
+
+#include <QOpenGLWindow>
+#include <QPoint>
+#include <QTimer>
+#include <functional>
 
 namespace kneering::widgets {
 

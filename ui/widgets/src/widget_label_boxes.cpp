@@ -59,14 +59,16 @@ struct Collector {
     if (l->text().isEmpty()) return;
     const QRect c = l->contentsRect();
     bool clipped;
-    if (l->wordWrap()) clipped = l->heightForWidth(l->width()) > l->height() + 1;
-    else clipped = l->sizeHint().width() > l->width() + 1 || l->sizeHint().height() > l->height() + 1;
+    if (l->wordWrap())
+      clipped = l->heightForWidth(l->width()) > l->height() + 1;
+    else
+      clipped = l->sizeHint().width() > l->width() + 1 || l->sizeHint().height() > l->height() + 1;
     add(l, l->text(), c, clipped);
   }
   void button(const QAbstractButton* b) {
     if (b->text().isEmpty()) return;
-    if (auto* tb = qobject_cast<const QToolButton*>(b); tb && tb->toolButtonStyle() == Qt::ToolButtonIconOnly &&
-                                                       !tb->icon().isNull())
+    if (auto* tb = qobject_cast<const QToolButton*>(b);
+        tb && tb->toolButtonStyle() == Qt::ToolButtonIconOnly && !tb->icon().isNull())
       return;  // the text is not drawn
     const int need = b->sizeHint().width();
     add(b, b->text(), b->rect(), need > b->width() + 1);
@@ -110,7 +112,8 @@ struct Collector {
   void combo(const QComboBox* c) {
     const QFontMetrics fm(c->font());
     const int arrow = c->style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 12;
-    const int need = fm.horizontalAdvance(c->currentText()) + arrow + (c->itemIcon(c->currentIndex()).isNull() ? 0 : 20);
+    const int need =
+        fm.horizontalAdvance(c->currentText()) + arrow + (c->itemIcon(c->currentIndex()).isNull() ? 0 : 20);
     add(c, c->currentText(), c->rect(), need > c->width() + 1);
   }
   void line_edit(const QLineEdit* e) {
@@ -148,13 +151,20 @@ struct Collector {
   }
 
   void visit(const QWidget* w) {
-    if (auto* l = qobject_cast<const QLabel*>(w)) label(l);
-    else if (auto* b = qobject_cast<const QAbstractButton*>(w)) button(b);
-    else if (auto* t = qobject_cast<const QTabBar*>(w)) tabs(t);
-    else if (auto* c = qobject_cast<const QComboBox*>(w)) combo(c);
-    else if (auto* e = qobject_cast<const QLineEdit*>(w)) line_edit(e);
-    else if (auto* mb = qobject_cast<const QMenuBar*>(w)) menu_bar(mb);
-    else if (auto* v = qobject_cast<const QAbstractItemView*>(w)) items(v);
+    if (auto* l = qobject_cast<const QLabel*>(w))
+      label(l);
+    else if (auto* b = qobject_cast<const QAbstractButton*>(w))
+      button(b);
+    else if (auto* t = qobject_cast<const QTabBar*>(w))
+      tabs(t);
+    else if (auto* c = qobject_cast<const QComboBox*>(w))
+      combo(c);
+    else if (auto* e = qobject_cast<const QLineEdit*>(w))
+      line_edit(e);
+    else if (auto* mb = qobject_cast<const QMenuBar*>(w))
+      menu_bar(mb);
+    else if (auto* v = qobject_cast<const QAbstractItemView*>(w))
+      items(v);
     if (auto* g = qobject_cast<const QGroupBox*>(w)) group(g);
     if (auto* d = qobject_cast<const QDockWidget*>(w)) dock(d);
     if (auto* s = qobject_cast<const QStatusBar*>(w)) status_bar(s);

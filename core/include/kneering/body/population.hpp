@@ -15,10 +15,10 @@ namespace kneering {
 inline constexpr int kMaxPopulationSubjects = 1000;
 
 struct PopulationEntry {
-  Subject subject;                  // name, height, body mass, optional knee scale
+  Subject subject;                    // name, height, body mass, optional knee scale
   std::optional<std::string> motion;  // motion file as written (relative paths: to the CSV's folder)
-  std::optional<int> flexion_sign;  // 1 | -1, only with a motion
-  int line = 0;                     // 1-based line in the file
+  std::optional<int> flexion_sign;    // 1 | -1, only with a motion
+  int line = 0;                       // 1-based line in the file
 };
 
 // Throws InvalidInput("<where> line N column C (name): ...") for a missing

@@ -15,11 +15,11 @@ inline constexpr double kReferenceBodyMass = 59.3;  // kg (Winter: 0.061 M = 3.6
 
 struct Subject {
   std::string name = "reference";
-  double height = kReferenceHeight;      // H, m, [0.5, 2.5]
-  double body_mass = kReferenceBodyMass; // M, kg, [10, 300]
-  std::optional<double> knee_scale;      // k, [0.5, 2]; default H / 1.645 m
-  std::optional<double> shank_mass;      // kg, [1e-3, 100]: wins over M
-  std::optional<double> r0;              // m, [1e-3, 2]: wins over H
+  double height = kReferenceHeight;       // H, m, [0.5, 2.5]
+  double body_mass = kReferenceBodyMass;  // M, kg, [10, 300]
+  std::optional<double> knee_scale;       // k, [0.5, 2]; default H / 1.645 m
+  std::optional<double> shank_mass;       // kg, [1e-3, 100]: wins over M
+  std::optional<double> r0;               // m, [1e-3, 2]: wins over H
 
   // Throws InvalidInput naming the value and its range.
   void validate() const;

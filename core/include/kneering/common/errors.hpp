@@ -15,8 +15,7 @@ class InvalidInput : public std::invalid_argument {
 
 // Throws InvalidInput("<name> = <value> <unit> is out of range [lo, hi] <unit>")
 // unless lo <= value <= hi and value is finite.
-void require_in_range(const std::string& name, double value, double lo, double hi,
-                      const std::string& unit = "");
+void require_in_range(const std::string& name, double value, double lo, double hi, const std::string& unit = "");
 
 // Formats a double the way every message prints it (%.10g: enough digits to show why a value is out of range).
 std::string format_number(double value);

@@ -13,12 +13,12 @@ namespace kneering {
 // (AISI 301 stainless, full hard).
 struct Material {
   std::string name = "steel";
-  double E = 193e9;         // Young's modulus, Pa
-  double nu = 0.25;         // Poisson ratio
-  double density = 7850.0;  // kg/m^3
-  double yield = 965e6;     // yield strength sigma_y (0.2 % offset), Pa
-  double ultimate = 1275e6; // ultimate tensile strength sigma_u, Pa
-  double endurance = 637e6; // fatigue (endurance) strength sigma_e, fully reversed, Pa
+  double E = 193e9;          // Young's modulus, Pa
+  double nu = 0.25;          // Poisson ratio
+  double density = 7850.0;   // kg/m^3
+  double yield = 965e6;      // yield strength sigma_y (0.2 % offset), Pa
+  double ultimate = 1275e6;  // ultimate tensile strength sigma_u, Pa
+  double endurance = 637e6;  // fatigue (endurance) strength sigma_e, fully reversed, Pa
 
   double G() const { return E / (2.0 * (1.0 + nu)); }  // shear modulus, Pa
   // Throws InvalidInput (naming the value and the range) unless
@@ -34,12 +34,12 @@ Material material_by_name(std::string_view name);
 
 // Femoral condyle geometry (Table 1) and Model 1's switch angle.
 struct KneeGeometry {
-  double r1 = 0.021;               // Model 1 flexion circle radius, m
-  double r2 = 0.032;               // Model 1 extension circle radius, m
-  double a = 0.0253;               // ellipse semi-axis r_maj (anterior-posterior), m
-  double b_e = 0.0211;             // ellipse semi-axis r_min (along the femur), m
-  double x0 = 0.027;               // initial contact position from the IPTC, m
-  double theta_t = deg_to_rad(20); // Model 1: r2 below theta_t, r1 above, rad
+  double r1 = 0.021;                // Model 1 flexion circle radius, m
+  double r2 = 0.032;                // Model 1 extension circle radius, m
+  double a = 0.0253;                // ellipse semi-axis r_maj (anterior-posterior), m
+  double b_e = 0.0211;              // ellipse semi-axis r_min (along the femur), m
+  double x0 = 0.027;                // initial contact position from the IPTC, m
+  double theta_t = deg_to_rad(20);  // Model 1: r2 below theta_t, r1 above, rad
 
   // Throws InvalidInput (naming the value and the range) unless r1, r2, a are in
   // [1, 100] mm, b_e in [1 mm, a], x0 in [0, 100] mm, theta_t in [0, 150] deg.

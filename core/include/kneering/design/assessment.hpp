@@ -20,10 +20,10 @@ std::string_view to_string(Verdict v);        // "pass" | "marginal" | "fail"
 Verdict verdict_for(double safety_factor, double target);
 
 struct AssessOptions {
-  std::vector<double> thetas;        // rad, strictly increasing, in [0, 150] deg; empty = 0:120:1 deg
-  double safety_target = 1.5;        // [1, 100]
-  double sensor_resolution = 1e-5;   // delta of the displacement sensor, m, (0, 1e-2]
-  LegBody body;                      // the wearer's leg, for the burden (6a-c)
+  std::vector<double> thetas;       // rad, strictly increasing, in [0, 150] deg; empty = 0:120:1 deg
+  double safety_target = 1.5;       // [1, 100]
+  double sensor_resolution = 1e-5;  // delta of the displacement sensor, m, (0, 1e-2]
+  LegBody body;                     // the wearer's leg, for the burden (6a-c)
   Formulation formulation = Formulation::Quaternion;
   // dXe/dtheta. Tangent: the implicit function theorem on the converged
   // shooting system (RodTangent; ~1e-8 relative, no extra solves).
@@ -32,7 +32,7 @@ struct AssessOptions {
   // ~1e-7 relative): the independent check, and the fallback where a tangent fails.
   enum class Sensitivity { Tangent, CentralDifference };
   Sensitivity sensitivity = Sensitivity::Tangent;
-  double derivative_step = 1e-3;     // rad, [1e-6, 1e-2]
+  double derivative_step = 1e-3;  // rad, [1e-6, 1e-2]
 
   // Throws InvalidInput naming the option, its value and the allowed range.
   void validate() const;
@@ -42,18 +42,18 @@ struct AssessOptions {
 
 // One theta of the range.
 struct AssessRow {
-  double theta = 0;              // rad
-  double Xe = 0;                 // m
-  double dXe_dtheta = 0;         // m / rad (AssessOptions::sensitivity)
-  double angle_resolution = 0;   // delta / |dXe/dtheta|, rad (+inf where dXe/dtheta = 0)
-  double sigma_max = 0;          // peak normal stress along the ring, Pa (section_stress.hpp)
-  double tau_max = 0;            // peak torsional shear, Pa
-  double von_mises_max = 0;      // peak von Mises bound sqrt(sigma^2 + 3 tau^2), Pa
-  double yield_safety_factor = 0;  // sigma_y / von_mises_max (+inf at zero stress)
-  double strain_max = 0;         // sigma_max / E
-  CalfLoads calf;                // the ring's loads on the calf at theta
-  KneeForces without_ring;       // (6a-c) without the ring
-  KneeForces with_ring;          // with the ring's calf loads
+  double theta = 0;                              // rad
+  double Xe = 0;                                 // m
+  double dXe_dtheta = 0;                         // m / rad (AssessOptions::sensitivity)
+  double angle_resolution = 0;                   // delta / |dXe/dtheta|, rad (+inf where dXe/dtheta = 0)
+  double sigma_max = 0;                          // peak normal stress along the ring, Pa (section_stress.hpp)
+  double tau_max = 0;                            // peak torsional shear, Pa
+  double von_mises_max = 0;                      // peak von Mises bound sqrt(sigma^2 + 3 tau^2), Pa
+  double yield_safety_factor = 0;                // sigma_y / von_mises_max (+inf at zero stress)
+  double strain_max = 0;                         // sigma_max / E
+  CalfLoads calf;                                // the ring's loads on the calf at theta
+  KneeForces without_ring;                       // (6a-c) without the ring
+  KneeForces with_ring;                          // with the ring's calf loads
   double d_f_n = 0, d_f_theta = 0, d_tau_a = 0;  // with - without: N, N, N m
 };
 
@@ -65,22 +65,22 @@ struct ValidityWarning {
 
 // One criterion of the verdict panel.
 struct Criterion {
-  std::string name;     // strength | fatigue | sensor | validity | wearer burden
-  double value = 0;     // n_y, n_f, smallest sensitivity (m/rad), warnings, largest |d tau_a| (N m)
+  std::string name;  // strength | fatigue | sensor | validity | wearer burden
+  double value = 0;  // n_y, n_f, smallest sensitivity (m/rad), warnings, largest |d tau_a| (N m)
   Verdict verdict = Verdict::Pass;
   bool in_verdict = false;  // whether it enters the overall verdict
-  std::string how;      // how it is computed (a tooltip)
+  std::string how;          // how it is computed (a tooltip)
 };
 
 struct DesignAssessment {
   RingDesign design;
   double safety_target = 1.5;
-  double sensor_resolution = 1e-5;   // m
-  SolveStatus status;                // not Solved: the message says where and why ("theta = 35 deg: ..."); no rows
+  double sensor_resolution = 1e-5;  // m
+  SolveStatus status;               // not Solved: the message says where and why ("theta = 35 deg: ..."); no rows
   bool solved() const { return status.ok(); }
   std::vector<AssessRow> rows;
 
-  Verdict verdict = Verdict::Fail;   // worst of the criteria with in_verdict
+  Verdict verdict = Verdict::Fail;  // worst of the criteria with in_verdict
   std::vector<Criterion> criteria;
   double yield_safety_factor = 0;    // min over the range
   double theta_at_min_yield_sf = 0;  // rad
@@ -95,9 +95,9 @@ struct DesignAssessment {
   double dead_zone_end = 0;          // rad: from the range start up to here delta theta > 1 deg (= start: none)
   int dead_zone_rows = 0;            // rows with delta theta > 1 deg, anywhere in the range
   double peak_von_mises = 0, peak_sigma = 0, peak_tau = 0, peak_strain = 0;
-  double max_d_f_n = 0, max_d_f_theta = 0, max_d_tau_a = 0;         // largest |with - without|
-  double pct_f_n = 0, pct_f_theta = 0, pct_tau_a = 0;               // 100 max|d| / max|without|
-  double winkler_factor = 1;         // curved-beam inner-fibre factor for R / b (1: straight)
+  double max_d_f_n = 0, max_d_f_theta = 0, max_d_tau_a = 0;  // largest |with - without|
+  double pct_f_n = 0, pct_f_theta = 0, pct_tau_a = 0;        // 100 max|d| / max|without|
+  double winkler_factor = 1;                                 // curved-beam inner-fibre factor for R / b (1: straight)
   std::vector<ValidityWarning> warnings;
 };
 

@@ -61,7 +61,6 @@ struct MapContour {
 // the logarithm of each (the quantities span decades). Fail, pass, then the
 // angle-resolution levels in increasing order; a level without a crossing
 // has no lines.
-std::vector<MapContour> design_map_contours(const GridField& safety, const GridField& resolution,
-                                            double safety_target);
+std::vector<MapContour> design_map_contours(const GridField& safety, const GridField& resolution, double safety_target);
 
 }  // namespace kneering

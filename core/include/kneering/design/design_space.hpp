@@ -41,11 +41,11 @@ struct DesignGrid {
 struct DesignOutcome {
   Material material;
   double aspect = 0, h = 0, b = 0, R = 0;  // m
-  SolveStatus status;           // Solved, InvalidInput (the design), NotConverged or Cancelled; text() for the CSV
-  DesignAssessment assessment;  // solved when status.ok()
+  SolveStatus status;              // Solved, InvalidInput (the design), NotConverged or Cancelled; text() for the CSV
+  DesignAssessment assessment;     // solved when status.ok()
   double angle_resolution_30 = 0;  // rad, angle resolution at 30 deg (linear between grid points; NaN outside)
-  bool pareto = false;          // on the front of (max |d tau_a|, angle_resolution_30) among passing designs
-  bool scaled = false;          // obtained by an exact scaling of another design's solve
+  bool pareto = false;             // on the front of (max |d tau_a|, angle_resolution_30) among passing designs
+  bool scaled = false;             // obtained by an exact scaling of another design's solve
 };
 
 // A deterministic part of the grid (explore --shard K/N): whole continuation
@@ -58,13 +58,13 @@ struct ExploreSlice {
 };
 
 struct ExploreOptions {
-  RingDesign base;              // knee, offsets, torsion, self-weight, knee geometry; material and sizes replaced
+  RingDesign base;  // knee, offsets, torsion, self-weight, knee geometry; material and sizes replaced
   AssessOptions assess;
   ShootingOptions solver;
-  int jobs = 0;                 // threads; 0 = all cores
-  bool scaling = true;          // exact scalings between designs
-  bool continuation = true;     // start each design from its neighbour in h
-  ExploreSlice slice;           // the part of the grid to solve
+  int jobs = 0;              // threads; 0 = all cores
+  bool scaling = true;       // exact scalings between designs
+  bool continuation = true;  // start each design from its neighbour in h
+  ExploreSlice slice;        // the part of the grid to solve
 };
 
 // (done, total) designs; called from worker threads, one at a time; return false to cancel.

@@ -27,18 +27,18 @@ struct SignOffSubject {
 std::vector<SignOffSubject> read_population(const std::string& path, const std::string& label);
 
 struct SignOffOptions {
-  AssessOptions assess;        // grid, target, resolution; assess.body is the reference leg (scaled per subject)
+  AssessOptions assess;  // grid, target, resolution; assess.body is the reference leg (scaled per subject)
   ShootingOptions solver;
   ToleranceBox tolerances;
-  double shank_inertia = 0;    // I_G of the reference subject, kg m^2 (scaled as M H^2)
-  double lowpass_hz = 6;       // for motions (MODEL.md §4)
+  double shank_inertia = 0;  // I_G of the reference subject, kg m^2 (scaled as M H^2)
+  double lowpass_hz = 6;     // for motions (MODEL.md §4)
 };
 
 // One subject at one corner.
 struct SignOffCase {
-  std::string subject;         // subject name
-  std::string corner;          // corner label ("nominal" without tolerances)
-  bool over_motion = false;    // strength, fatigue and burden over the subject's motion
+  std::string subject;       // subject name
+  std::string corner;        // corner label ("nominal" without tolerances)
+  bool over_motion = false;  // strength, fatigue and burden over the subject's motion
   DesignAssessment assessment;
 };
 
@@ -57,14 +57,14 @@ using SignOffProgress = std::function<bool(int done, int total)>;
 // Subjects x corners, subject-major. The subject maps the nominal's knee
 // geometry and options.assess.body (subject_knee, subject_body). Throws
 // InvalidInput for bad subjects, tolerances or options. A case that did not
-// solve has assessment.solved == false (its failure says where).
+// solve has assessment.solved() == false (its status says where).
 std::vector<SignOffCase> sign_off_cases(const RingDesign& nominal, std::span<const SignOffSubject> subjects,
                                         const SignOffOptions& options, const SignOffProgress& progress = {});
 
 // A criterion and which way is worse.
 struct WorstCaseKey {
-  const char* key;       // the summary key of `assess` (docs/CLI.md#assess)
-  bool lower_is_worse;   // true: the minimum governs (NaN counts as worst)
+  const char* key;      // the summary key of `assess` (docs/CLI.md#assess)
+  bool lower_is_worse;  // true: the minimum governs (NaN counts as worst)
   double (*value)(const DesignAssessment&);
 };
 std::span<const WorstCaseKey> worst_case_keys();

@@ -10,8 +10,8 @@
 namespace kneering {
 
 struct ToleranceBox {
-  double h = 0, b = 0, R = 0;    // m, >= 0
-  double E = 0, yield = 0;       // relative (0.03 = 3 %), >= 0
+  double h = 0, b = 0, R = 0;  // m, >= 0
+  double E = 0, yield = 0;     // relative (0.03 = 3 %), >= 0
 
   bool empty() const { return h == 0 && b == 0 && R == 0 && E == 0 && yield == 0; }
   int active() const;  // number of non-zero tolerances

@@ -23,13 +23,13 @@ struct EndMotion {
 };
 
 struct DeckSpec {
-  double E = 0, nu = 0;                      // Pa, -
+  double E = 0, nu = 0;                                 // Pa, -
   Eigen::Vector3d ref_point = Eigen::Vector3d::Zero();  // the rigid body's reference (and rotational) node, m
   std::vector<EndMotion> steps;
-  std::string element = "C3D20R";            // or "C3D20"
-  double increment = 0.1;                    // initial and largest increment, fraction of a step, (0, 1]
-  double residual_tolerance = 1e-6;          // CalculiX's R_n (force residual / average force; default 0.005)
-  double correction_tolerance = 1e-5;        // C_n (solution correction / incremental change; default 0.01)
+  std::string element = "C3D20R";      // or "C3D20"
+  double increment = 0.1;              // initial and largest increment, fraction of a step, (0, 1]
+  double residual_tolerance = 1e-6;    // CalculiX's R_n (force residual / average force; default 0.005)
+  double correction_tolerance = 1e-5;  // C_n (solution correction / incremental change; default 0.01)
 };
 
 // Node ids the deck adds after the mesh's nodes.

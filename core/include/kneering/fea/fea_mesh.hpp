@@ -32,12 +32,12 @@ MeshSize parse_mesh_size(const std::string& text);
 std::string to_string(const MeshSize& m);  // "NSxNWxNT"
 
 struct HexMesh {
-  std::vector<Eigen::Vector3d> nodes;       // node id = index + 1
-  std::vector<double> node_u;               // the centreline parameter u (arc-length fraction) of each node
+  std::vector<Eigen::Vector3d> nodes;  // node id = index + 1
+  std::vector<double> node_u;          // the centreline parameter u (arc-length fraction) of each node
   // Node ids in CalculiX's C3D20 order: corners 1-4 (bottom), 5-8 (top),
   // then the mid-edge nodes of 1-2, 2-3, 3-4, 4-1, 5-6, 6-7, 7-8, 8-5, 1-5, 2-6, 3-7, 4-8.
   std::vector<std::array<int, 20>> elements;
-  std::vector<int> start_face, end_face;    // node ids at u = 0 and u = 1
+  std::vector<int> start_face, end_face;  // node ids at u = 0 and u = 1
 };
 
 // end_grading g in [0, 0.9]: element i spans u from w(i/NS) to w((i+1)/NS)

@@ -22,14 +22,14 @@ std::vector<DatRecord> parse_dat(const std::string& text);
 
 // The value of quantity for set at the given time (within 1e-6), or throws
 // std::runtime_error saying what is missing.
-Eigen::Vector3d dat_value(const std::vector<DatRecord>& records, const std::string& quantity,
-                          const std::string& set, double time);
+Eigen::Vector3d dat_value(const std::vector<DatRecord>& records, const std::string& quantity, const std::string& set,
+                          double time);
 
 // One output time of an .frd file: the node fields CalculiX wrote.
 struct FrdStep {
   double time = 0;
-  std::vector<Eigen::Vector3d> displacement;      // by node id - 1 (DISP)
-  std::vector<std::array<double, 6>> stress;      // by node id - 1 (STRESS: xx, yy, zz, xy, yz, zx), Pa
+  std::vector<Eigen::Vector3d> displacement;  // by node id - 1 (DISP)
+  std::vector<std::array<double, 6>> stress;  // by node id - 1 (STRESS: xx, yy, zz, xy, yz, zx), Pa
 };
 // Node blocks " -1" (I10 node id, E12.5 values); nodes beyond node_count are
 // ignored. Throws std::runtime_error naming the line of a malformed record.

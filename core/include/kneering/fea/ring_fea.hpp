@@ -18,10 +18,10 @@
 namespace kneering::fea {
 
 struct RingFeaOptions {
-  MeshSize mesh{};                  // default 48 x 4 x 2 (docs/FEA.md: the mesh study)
+  MeshSize mesh{};  // default 48 x 4 x 2 (docs/FEA.md: the mesh study)
   std::string element = "C3D20R";
-  double end_grading = 0.6;         // finer elements at the feet (swept_hex20_mesh); 0 = uniform
-  double increment = 0.1;           // fraction of each step
+  double end_grading = 0.6;  // finer elements at the feet (swept_hex20_mesh); 0 = uniform
+  double increment = 0.1;    // fraction of each step
   // Stresses within this arc length of either foot are left out (the clamp and
   // the rigid face concentrate them); <= 0: the section width b.
   double end_exclusion = 0;
@@ -36,11 +36,11 @@ struct RingDeck {
 RingDeck ring_deck(const RingDesign& design, const std::vector<double>& thetas, const RingFeaOptions& o);
 
 struct RingFeaAngle {
-  double theta = 0;                 // rad
-  double Xe = 0;                    // reference node's X displacement, m
-  double Mt = 0;                    // rotational node's reaction about X, N m
+  double theta = 0;                                      // rad
+  double Xe = 0;                                         // reference node's X displacement, m
+  double Mt = 0;                                         // rotational node's reaction about X, N m
   Eigen::Vector3d foot_force = Eigen::Vector3d::Zero();  // reference node's reaction, N
-  double vm_interior = 0;           // largest nodal von Mises stress away from the feet, Pa
+  double vm_interior = 0;                                // largest nodal von Mises stress away from the feet, Pa
 };
 struct RingFeaResult {
   std::vector<RingFeaAngle> angles;

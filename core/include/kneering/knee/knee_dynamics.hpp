@@ -19,7 +19,7 @@ struct CalfLoads {
 };
 
 struct KneeForces {
-  double theta = 0;  // rad
+  double theta = 0;                   // rad
   double r = 0, rdot = 0, rddot = 0;  // (3a, b), m, m/s, m/s^2
   double f_n = 0, f_theta = 0;        // N
   double tau_a = 0;                   // N m
@@ -29,8 +29,8 @@ struct KneeForces {
 // along e_r, e_theta) and the net joint torque tau_a (about k) apply to the calf.
 // Pin: r = r0; Bio: r = r0 + h of (8). Throws InvalidInput for theta outside
 // [0, 150] deg, invalid geometry or body, or non-finite ring loads.
-KneeForces inverse_dynamics(KneeJoint joint, double theta, const KneeGeometry& g,
-                            const LegBody& body, const CalfLoads& ring = {});
+KneeForces inverse_dynamics(KneeJoint joint, double theta, const KneeGeometry& g, const LegBody& body,
+                            const CalfLoads& ring = {});
 
 // Flexion at one instant of a recorded motion (MODEL.md §4, varying rate).
 struct FlexionState {
@@ -47,7 +47,7 @@ struct FlexionState {
 // their own mass centre, kg m^2, [0, 10] (0 = the paper's point mass).
 // body.omega is not used. Throws InvalidInput as inverse_dynamics above, and
 // for omega, alpha or I_G out of range or not finite.
-KneeForces inverse_dynamics(KneeJoint joint, const FlexionState& state, const KneeGeometry& g,
-                            const LegBody& body, const CalfLoads& ring = {}, double shank_inertia = 0);
+KneeForces inverse_dynamics(KneeJoint joint, const FlexionState& state, const KneeGeometry& g, const LegBody& body,
+                            const CalfLoads& ring = {}, double shank_inertia = 0);
 
 }  // namespace kneering

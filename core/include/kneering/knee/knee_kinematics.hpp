@@ -56,15 +56,13 @@ struct KneeKinematics {
 
 // One row of the models. Throws InvalidInput for theta outside [0, 150] deg,
 // |omega| > 100 rad/s or invalid geometry.
-KneeKinematics knee_kinematics(KneeModel model, double theta, const KneeGeometry& g,
-                               double omega);
+KneeKinematics knee_kinematics(KneeModel model, double theta, const KneeGeometry& g, double omega);
 
 // Mean of v_roll/v_slide over [theta0, theta1], uniform in theta (adaptive
 // Gauss-Kronrod to 1e-12 relative for Model 3; 1.7 for Model 1, +inf for
 // Model 2, NaN for the pin; the ratio at theta0 if theta1 = theta0). omega is
 // unused (the ratio does not depend on it). Throws InvalidInput for angles
 // outside [0, 150] deg, theta1 < theta0 or invalid geometry.
-double mean_velocity_ratio(KneeModel model, double theta0, double theta1,
-                           const KneeGeometry& g, double omega);
+double mean_velocity_ratio(KneeModel model, double theta0, double theta1, const KneeGeometry& g, double omega);
 
 }  // namespace kneering

@@ -27,13 +27,13 @@ Eigen::Vector2d condyle_point(KneeModel model, double phi, const KneeGeometry& g
 Eigen::Vector2d condyle_axis_point(KneeModel model, const KneeGeometry& g);
 
 struct KneePose {
-  double theta = 0;                      // rad
-  Eigen::Matrix2d rotation;              // condyle frame -> plateau frame: R(theta), CCW
-  Eigen::Vector2d translation;           // plateau = rotation * condyle + translation
-  Eigen::Vector2d contact;               // C, on the plateau: (KneeKinematics::contact, 0)
-  Eigen::Vector2d initial_contact;       // C_i (a point of the femur) now, plateau frame
-  Eigen::Vector2d icr;                   // instantaneous centre of rotation of the femur
-  KneeKinematics kinematics;             // the row of knee_kinematics at theta
+  double theta = 0;                 // rad
+  Eigen::Matrix2d rotation;         // condyle frame -> plateau frame: R(theta), CCW
+  Eigen::Vector2d translation;      // plateau = rotation * condyle + translation
+  Eigen::Vector2d contact;          // C, on the plateau: (KneeKinematics::contact, 0)
+  Eigen::Vector2d initial_contact;  // C_i (a point of the femur) now, plateau frame
+  Eigen::Vector2d icr;              // instantaneous centre of rotation of the femur
+  KneeKinematics kinematics;        // the row of knee_kinematics at theta
   Eigen::Vector2d to_plateau(const Eigen::Vector2d& condyle) const { return rotation * condyle + translation; }
 };
 

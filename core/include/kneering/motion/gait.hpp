@@ -18,21 +18,21 @@ namespace kneering {
 
 struct GaitOptions {
   double lowpass_hz = kDefaultLowpassHz;  // 0 = off; else below the recording's Nyquist frequency
-  double shank_inertia = 0;              // I_G of (6c'), kg m^2, [0, 10]
-  LegBody body;                          // m, r0, g (body.omega is not used)
+  double shank_inertia = 0;               // I_G of (6c'), kg m^2, [0, 10]
+  LegBody body;                           // m, r0, g (body.omega is not used)
 };
 
 struct GaitSample {
-  double t = 0;                   // s
-  double theta = 0;               // rad, as read (after sign and clamping), before filtering
-  double omega = 0, alpha = 0;    // rad/s, rad/s^2, from the filtered angle
-  bool out_of_range = false;      // the recorded angle was clamped
-  double Xe = 0, Ye = 0, Ze = 0;  // m
-  CalfLoads calf;                 // f_rr, f_rtheta, tau_r
-  double Mt = 0;                  // N m
+  double t = 0;                                          // s
+  double theta = 0;                                      // rad, as read (after sign and clamping), before filtering
+  double omega = 0, alpha = 0;                           // rad/s, rad/s^2, from the filtered angle
+  bool out_of_range = false;                             // the recorded angle was clamped
+  double Xe = 0, Ye = 0, Ze = 0;                         // m
+  CalfLoads calf;                                        // f_rr, f_rtheta, tau_r
+  double Mt = 0;                                         // N m
   double sigma_max = 0, tau_max = 0, von_mises_max = 0;  // peaks along the ring, Pa
   KneeForces with_ring, without_ring;                    // (6a'-c')
-  int iterations = 0;             // Newton steps of this sample's ring solve
+  int iterations = 0;                                    // Newton steps of this sample's ring solve
 };
 
 // A peak over the recording and when it occurs.
@@ -46,13 +46,13 @@ struct GaitSummary {
   double dt = 0, lowpass_hz = 0;
   double omega_min = 0, omega_max = 0, alpha_min = 0, alpha_max = 0;
   TimedPeak sigma_max, tau_max, von_mises_max;  // Pa
-  double yield_safety_factor = 0;  // sigma_y / peak von Mises bound
+  double yield_safety_factor = 0;               // sigma_y / peak von Mises bound
   // Rainflow of the critical stress history (the ring's peak von Mises
   // bound at every sample, as the design review's cycle) and Goodman (§8).
   FatigueSummary fatigue;
-  TimedPeak d_f_n, d_f_theta, d_tau_a;        // largest |with - without|: N, N, N m
+  TimedPeak d_f_n, d_f_theta, d_tau_a;  // largest |with - without|: N, N, N m
   double rms_d_f_n = 0, rms_d_f_theta = 0, rms_d_tau_a = 0;
-  double xe_min = 0, xe_max = 0;              // m
+  double xe_min = 0, xe_max = 0;  // m
   int total_iterations = 0;
 };
 

@@ -34,15 +34,15 @@ struct MotionReadOptions {
 };
 
 struct Motion {
-  std::vector<double> t;             // s, uniformly spaced
-  std::vector<double> theta;         // rad, after sign and clamping
-  std::vector<bool> out_of_range;    // sample was outside [0, 150] deg (then clamped)
-  int clamped = 0;                   // how many samples were clamped
-  std::string coordinate;            // the column read
-  std::vector<std::string> warnings; // for the user (stderr in the CLI)
-  std::vector<int> line;             // line of each sample in the file, 1-based
-  double dt = 0;                     // mean time step, s
-  std::string source;                // the file's name, for messages
+  std::vector<double> t;              // s, uniformly spaced
+  std::vector<double> theta;          // rad, after sign and clamping
+  std::vector<bool> out_of_range;     // sample was outside [0, 150] deg (then clamped)
+  int clamped = 0;                    // how many samples were clamped
+  std::string coordinate;             // the column read
+  std::vector<std::string> warnings;  // for the user (stderr in the CLI)
+  std::vector<int> line;              // line of each sample in the file, 1-based
+  double dt = 0;                      // mean time step, s
+  std::string source;                 // the file's name, for messages
 };
 
 // Smallest recording accepted (central differences and their one-sided ends

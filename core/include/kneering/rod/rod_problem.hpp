@@ -26,7 +26,7 @@
 
 namespace kneering {
 
-enum class Formulation { Paper, Quaternion };  // 13 variables (13-18) | p, q, n, m global
+enum class Formulation { Paper, Quaternion };             // 13 variables (13-18) | p, q, n, m global
 Formulation formulation_from_string(std::string_view s);  // "paper" | "quaternion"
 std::string_view to_string(Formulation f);
 
@@ -34,8 +34,8 @@ std::string_view to_string(Formulation f);
 // (then the same component of `force` is applied); the orientation
 // prescribed (frame) or free (then `moment` is applied).
 struct RodEnd {
-  std::array<std::optional<double>, 3> position;  // m; nullopt = free
-  std::optional<Eigen::Matrix3d> frame;           // columns i_x, i_y, i_z; nullopt = free
+  std::array<std::optional<double>, 3> position;     // m; nullopt = free
+  std::optional<Eigen::Matrix3d> frame;              // columns i_x, i_y, i_z; nullopt = free
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N, applied on free components
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // N m, applied if frame is free
 
@@ -45,9 +45,9 @@ struct RodEnd {
 };
 
 struct RodProblem {
-  double length = 1.0;                                   // undeformed length L, m
-  Eigen::Vector3d curvature = Eigen::Vector3d::Zero();   // initial curvature k (local frame), 1/m
-  RodStiffness stiffness;                                // EA, GJ, EI22, EI33
+  double length = 1.0;                                           // undeformed length L, m
+  Eigen::Vector3d curvature = Eigen::Vector3d::Zero();           // initial curvature k (local frame), 1/m
+  RodStiffness stiffness;                                        // EA, GJ, EI22, EI33
   Eigen::Vector3d distributed_force = Eigen::Vector3d::Zero();   // f, global, N/m (fixed direction)
   Eigen::Vector3d distributed_moment = Eigen::Vector3d::Zero();  // l, global, N m/m
   // Undeformed pose of the root: the shape r0(s), frame Q0(s) follow from
@@ -78,39 +78,39 @@ struct ShootingJacobian;
 
 // One station of a solved centreline.
 struct RodStation {
-  double s = 0;                         // undeformed arc length, m
-  Eigen::Vector3d position;             // global, m
-  Eigen::Matrix3d frame;                // columns: deformed i_x, i_y, i_z
-  Eigen::Vector3d curvature;            // rho (deformed frame), 1/m
-  Eigen::Vector3d force;                // n(s), global, N
-  Eigen::Vector3d moment;               // m(s), global, N m
+  double s = 0;               // undeformed arc length, m
+  Eigen::Vector3d position;   // global, m
+  Eigen::Matrix3d frame;      // columns: deformed i_x, i_y, i_z
+  Eigen::Vector3d curvature;  // rho (deformed frame), 1/m
+  Eigen::Vector3d force;      // n(s), global, N
+  Eigen::Vector3d moment;     // m(s), global, N m
 };
 
 // The rate of the solution with respect to a parameter p that enters only the
 // end conditions (for the ring: the flexion angle), by the implicit function
 // theorem on the converged shooting system (docs/SOLVER.md "Tangent").
 struct RodTangent {
-  bool converged = false;               // false: message says why (the solution itself is still valid)
+  bool converged = false;  // false: message says why (the solution itself is still valid)
   std::string message;
-  Eigen::VectorXd unknowns;             // d unknowns / dp (normalized units per unit of p)
+  Eigen::VectorXd unknowns;                                // d unknowns / dp (normalized units per unit of p)
   Eigen::Vector3d tip_position = Eigen::Vector3d::Zero();  // d tip_position / dp, m per unit of p
-  int products = 0;                     // Jacobian-vector products (one residual evaluation each)
-  bool fresh_jacobian = false;          // the chord Jacobian contracted too slowly: DC rebuilt at the solution
-  double correction = 0;                // the last refinement step, relative to |t|
+  int products = 0;                                        // Jacobian-vector products (one residual evaluation each)
+  bool fresh_jacobian = false;  // the chord Jacobian contracted too slowly: DC rebuilt at the solution
+  double correction = 0;        // the last refinement step, relative to |t|
 };
 
 struct RodSolution {
   ShootingSummary summary;
-  std::vector<RodStation> shape;        // s = 0 .. L
+  std::vector<RodStation> shape;  // s = 0 .. L
   Eigen::Vector3d tip_position = Eigen::Vector3d::Zero();
   Eigen::Matrix3d tip_frame = Eigen::Matrix3d::Identity();
   Eigen::Vector3d tip_force = Eigen::Vector3d::Zero();    // n(L)
   Eigen::Vector3d tip_moment = Eigen::Vector3d::Zero();   // m(L)
   Eigen::Vector3d root_force = Eigen::Vector3d::Zero();   // -n(0): support on the rod
   Eigen::Vector3d root_moment = Eigen::Vector3d::Zero();  // -m(0)
-  Eigen::VectorXd unknowns;             // shooting unknowns (normalized), for warm starts
-  std::shared_ptr<const ShootingJacobian> jacobian;  // for warm starts (null if not converged)
-  RodTangent tangent;                   // when RodSolveRequest::tangent asked for it
+  Eigen::VectorXd unknowns;                               // shooting unknowns (normalized), for warm starts
+  std::shared_ptr<const ShootingJacobian> jacobian;       // for warm starts (null if not converged)
+  RodTangent tangent;                                     // when RodSolveRequest::tangent asked for it
 };
 
 // Asks solve_rod for the tangent d(solution)/dp: the same rod with its end
@@ -119,23 +119,22 @@ struct RodSolution {
 struct RodTangentRequest {
   const RodProblem* minus = nullptr;
   const RodProblem* plus = nullptr;
-  double step = 0;                          // > 0
-  const Eigen::VectorXd* guess = nullptr;   // d unknowns / dp of a nearby solution (optional)
+  double step = 0;                         // > 0
+  const Eigen::VectorXd* guess = nullptr;  // d unknowns / dp of a nearby solution (optional)
   bool active() const { return minus && plus; }
 };
 
 struct RodSolveRequest {
   Formulation formulation = Formulation::Quaternion;
-  const Eigen::VectorXd* warm = nullptr;  // unknowns of a nearby solution (same nodes, formulation)
+  const Eigen::VectorXd* warm = nullptr;            // unknowns of a nearby solution (same nodes, formulation)
   const ShootingJacobian* warm_jacobian = nullptr;  // its Jacobian (optional; used only with warm)
-  int min_stations = 65;                  // the shape has at least this many stations
-  RodTangentRequest tangent{};            // also the tangent (RodSolution::tangent)
+  int min_stations = 65;                            // the shape has at least this many stations
+  RodTangentRequest tangent{};                      // also the tangent (RodSolution::tangent)
 };
 
 // Solves the problem. Throws InvalidInput for an invalid problem or invalid
 // options; numerical failure is reported in summary (never as Converged).
-RodSolution solve_rod(const RodProblem& problem, const ShootingOptions& options,
-                      const RodSolveRequest& request = {});
+RodSolution solve_rod(const RodProblem& problem, const ShootingOptions& options, const RodSolveRequest& request = {});
 
 // Diagnostics: the residual C (A.3) and the full Jacobian DC (13 m x 13 m)
 // at shooting unknowns x (normalized, as RodSolution::unknowns), with the

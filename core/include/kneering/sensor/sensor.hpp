@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "kneering/knee/knee_dynamics.hpp"
 #include "kneering/common/params.hpp"
+#include "kneering/knee/knee_dynamics.hpp"
 #include "kneering/ring/ring.hpp"
 
 namespace kneering {
@@ -23,7 +23,7 @@ struct SensorOptions {
   // theta_tolerance, or the bracket narrower than 1e-13 rad.
   double xe_tolerance = 1e-12;
   double theta_tolerance = 1e-10;  // rad
-  int max_iterations = 60;       // safeguarded secant steps (each one ring solve)
+  int max_iterations = 60;         // safeguarded secant steps (each one ring solve)
 
   // Throws InvalidInput naming the option, its value and the allowed range.
   void validate() const;
@@ -57,7 +57,7 @@ class Sensor {
   const RingDesign& design() const;
   const std::vector<double>& calibration_theta() const;  // rad
   const std::vector<double>& calibration_xe() const;     // m
-  double xe_min() const;  // calibrated range of X_e, m
+  double xe_min() const;                                 // calibrated range of X_e, m
   double xe_max() const;
 
   // theta from X_e by bracketing in the calibration table, then safeguarded

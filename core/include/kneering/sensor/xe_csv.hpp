@@ -12,7 +12,7 @@ namespace kneering {
 struct XeSample {
   std::optional<double> t_s;  // when the file has a t_s column
   double xe_mm = 0;
-  int line = 0;               // 1-based line in the file
+  int line = 0;  // 1-based line in the file
 };
 
 // Throws InvalidInput("<where> line N: ...") for a missing xe_mm column, a

@@ -8,10 +8,10 @@
 namespace kneering {
 
 struct Series {
-  std::string name;            // legend entry, e.g. "Model 3"
-  std::vector<double> x, y;    // same length
-  bool dashed = false;         // e.g. "without ring", the undeformed ring
-  bool markers = false;        // points instead of a line
+  std::string name;          // legend entry, e.g. "Model 3"
+  std::vector<double> x, y;  // same length
+  bool dashed = false;       // e.g. "without ring", the undeformed ring
+  bool markers = false;      // points instead of a line
 };
 
 // A colour field over a grid of cells (the design maps): the cells are
@@ -25,16 +25,16 @@ struct ColorField {
 };
 
 struct Panel {
-  std::string title;           // may be empty for a single-panel figure
-  std::string x_label;         // with unit, e.g. "theta (deg)"
-  std::string y_label;         // with unit, e.g. "contact position (mm)"
+  std::string title;    // may be empty for a single-panel figure
+  std::string x_label;  // with unit, e.g. "theta (deg)"
+  std::string y_label;  // with unit, e.g. "contact position (mm)"
   std::vector<Series> series;
-  bool equal_axes = false;     // shapes (Fig. 7)
+  bool equal_axes = false;           // shapes (Fig. 7)
   std::vector<ColorField> fields{};  // at most one is drawn (the design maps)
 };
 
 struct FigureData {
-  std::string id;              // "fig3", "fig4a", ..., "fig10"
+  std::string id;  // "fig3", "fig4a", ..., "fig10"
   std::string title;
   std::vector<Panel> panels;
   std::vector<std::string> notes;  // e.g. "mean v_roll/v_slide = 1.68"

@@ -7,10 +7,10 @@
 #include <string_view>
 #include <vector>
 
-#include "kneering/studies/figure_data.hpp"
-#include "kneering/knee/knee_dynamics.hpp"
 #include "kneering/common/params.hpp"
+#include "kneering/knee/knee_dynamics.hpp"
 #include "kneering/ring/ring.hpp"
+#include "kneering/studies/figure_data.hpp"
 
 namespace kneering {
 
@@ -51,8 +51,7 @@ const std::vector<std::string>& figure_ids();
 
 // Computes one figure. Throws InvalidInput for an unknown id (listing the ids)
 // and RingSolveFailed naming theta and the residual if a ring solve fails.
-FigureData make_figure(std::string_view id, const StudySettings& settings = {},
-                       const SweepProgress& progress = {});
+FigureData make_figure(std::string_view id, const StudySettings& settings = {}, const SweepProgress& progress = {});
 
 // The paper's ring designs. Example 1 (Fig. 7, 8): pin knee, Y_e = Z_e = 0,
 // h = 0.635 mm and b = aspect * h (MODEL.md §2 Decision). Example 2 (Fig. 9,
@@ -70,16 +69,16 @@ std::vector<RingSolution> solve_ring_sweep(const RingDesign& design, const std::
 
 // Fig. 10's maximum difference of one quantity over 0 <= theta < 90 deg.
 struct Fig10Difference {
-  std::string quantity;                // "f_n", "f_theta", "tau_a"
-  double peak_relative_pct = 0;        // 100 max|with - without| / max|without| (MODEL.md §7 Decision)
-  double pointwise_max_pct = 0;        // max 100 |with - without| / |without| (|without| > 1e-9 max|without|)
-  double theta_pointwise_deg = 0;      // where the pointwise maximum occurs
-  double paper_pct = 0;                // the paper's value: 3.7, 14.5, 1.2
+  std::string quantity;            // "f_n", "f_theta", "tau_a"
+  double peak_relative_pct = 0;    // 100 max|with - without| / max|without| (MODEL.md §7 Decision)
+  double pointwise_max_pct = 0;    // max 100 |with - without| / |without| (|without| > 1e-9 max|without|)
+  double theta_pointwise_deg = 0;  // where the pointwise maximum occurs
+  double paper_pct = 0;            // the paper's value: 3.7, 14.5, 1.2
 };
 
 struct Fig10Data {
-  std::vector<double> theta;           // rad
-  std::vector<double> theta_deg;       // the same angles, deg (the figure's axis)
+  std::vector<double> theta;      // rad
+  std::vector<double> theta_deg;  // the same angles, deg (the figure's axis)
   std::vector<KneeForces> with_ring, without_ring;
   std::array<Fig10Difference, 3> differences;  // f_n, f_theta, tau_a
 };
@@ -87,8 +86,7 @@ struct Fig10Data {
 // Inverse dynamics (6a-c) of the bio knee with and without the ring's calf
 // loads. ring: the sensor design (default Example 2 via make_figure); its knee
 // is forced to Bio. Throws like solve_ring_sweep.
-Fig10Data compute_fig10(const StudySettings& settings, const RingDesign& ring,
-                        const SweepProgress& progress = {});
+Fig10Data compute_fig10(const StudySettings& settings, const RingDesign& ring, const SweepProgress& progress = {});
 FigureData fig10_figure(const Fig10Data& data);
 
 // Fig. 8's normalized twisting moments for b/h in {2, 3, 6} x the four

@@ -19,11 +19,11 @@ namespace kneering::scene {
 enum class ChartTheme { Light, Dark };
 
 struct ChartStyle {
-  double font_scale = 1.0;             // 1 = readable at 100 % on a 1600 px wide image;
-                                       // line widths and tick lengths scale with it too
+  double font_scale = 1.0;  // 1 = readable at 100 % on a 1600 px wide image;
+                            // line widths and tick lengths scale with it too
   ChartTheme theme = ChartTheme::Light;
-  std::optional<double> marker_x;      // vertical line at the current theta (GUI)
-  int columns = 0;                     // panels per row; 0: 1-3 side by side, more in two columns
+  std::optional<double> marker_x;  // vertical line at the current theta (GUI)
+  int columns = 0;                 // panels per row; 0: 1-3 side by side, more in two columns
 };
 
 // Replaces the content of `scene` with the panels of fig laid out in a grid.

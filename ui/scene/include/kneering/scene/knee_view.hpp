@@ -21,13 +21,13 @@ namespace kneering::scene {
 struct KneeViewInput {
   KneeGeometry geometry;
   std::vector<KneeModel> models = {KneeModel::Pin, KneeModel::RollingSliding};  // 1 or 2 panels, left to right
-  double theta = 0;      // rad, [0, 150] deg
-  double omega = 1.57;   // rad/s, scales v_roll and v_slide (LegBody's default)
-  std::string caption;   // appended to the title line, e.g. "t = 0.50 s"
+  double theta = 0;                                                             // rad, [0, 150] deg
+  double omega = 1.57;  // rad/s, scales v_roll and v_slide (LegBody's default)
+  std::string caption;  // appended to the title line, e.g. "t = 0.50 s"
 };
 
 struct KneeViewOptions {
-  double font_scale = 1.0;  // 1: readable on a 1600 x 1000 image
+  double font_scale = 1.0;       // 1: readable on a 1600 x 1000 image
   bool dark_background = false;  // slides: apply_dark_background after each layout (image_style.hpp)
 };
 

@@ -38,10 +38,10 @@ struct SceneOptions {
 // Everything the scene draws, as the solver and the knee model return it.
 struct SceneInput {
   RingDesign design;
-  RingSolution ring;                             // converged (or last good) solution
+  RingSolution ring;                                 // converged (or last good) solution
   KneeModel knee_model = KneeModel::RollingSliding;  // drawn condyle: circles (1) or ellipse (2, 3); pin
-  double theta = 0;                              // rad
-  std::string status;                            // solver status line for the overlay
+  double theta = 0;                                  // rad
+  std::string status;                                // solver status line for the overlay
 };
 
 // A point picked on the ring: the nearest centreline station.

@@ -33,18 +33,18 @@ struct FieldChoice {
 };
 
 struct FieldSpec {
-  std::string id;          // stable identifier, "R"
-  std::string name;        // in messages, "R" (the validate() name)
-  std::string label;       // the form's row label
-  std::string group;       // the panel's group box title
+  std::string id;     // stable identifier, "R"
+  std::string name;   // in messages, "R" (the validate() name)
+  std::string label;  // the form's row label
+  std::string group;  // the panel's group box title
   FieldKind kind = FieldKind::Number;
   FieldWidget widget = FieldWidget::Spin;
-  std::string json;        // session key path ("section.R_mm"), empty: not a key of its own
-  std::string unit;        // unit of the state and of messages ("mm", "deg"); "" if none
-  std::string suffix;      // as the widget shows the unit (" mm", " °")
-  double to_si = 1.0;      // SI value = state value * to_si (units.hpp)
-  double step = 1.0;       // the widget's single step
-  int decimals = 0;        // digits after the point the widget shows
+  std::string json;    // session key path ("section.R_mm"), empty: not a key of its own
+  std::string unit;    // unit of the state and of messages ("mm", "deg"); "" if none
+  std::string suffix;  // as the widget shows the unit (" mm", " °")
+  double to_si = 1.0;  // SI value = state value * to_si (units.hpp)
+  double step = 1.0;   // the widget's single step
+  int decimals = 0;    // digits after the point the widget shows
   std::string tooltip;
   std::vector<FieldChoice> choices;  // Choice fields
   // Range of a Number/Integer field in the state's unit; may depend on the state (b <= R).

@@ -14,22 +14,22 @@
 namespace kneering::state {
 
 // Ranges of the GUI's controls; validate() enforces them.
-inline constexpr double kThetaMaxDeg = 120.0;     // flexion slider 0..120 deg (MODEL.md §1 default range)
-inline constexpr double kThetaStepDeg = 0.5;      // slider resolution
-inline constexpr double kAspectMin = 1.0, kAspectMax = 20.0;    // b/h slider
-inline constexpr double kHMinMm = 0.05, kHMaxMm = 10.0;         // thickness h
-inline constexpr double kRMinMm = 10.0, kRMaxMm = 500.0;        // ring radius R
+inline constexpr double kThetaMaxDeg = 120.0;                 // flexion slider 0..120 deg (MODEL.md §1 default range)
+inline constexpr double kThetaStepDeg = 0.5;                  // slider resolution
+inline constexpr double kAspectMin = 1.0, kAspectMax = 20.0;  // b/h slider
+inline constexpr double kHMinMm = 0.05, kHMaxMm = 10.0;       // thickness h
+inline constexpr double kRMinMm = 10.0, kRMaxMm = 500.0;      // ring radius R
 
 // The standard materials' names plus "custom".
 const std::vector<std::string>& material_names();
 // Scene colour fields and camera presets as the scene spells them.
-const std::vector<std::string>& color_field_names();   // none, twist, bending, stress, shear, von-mises
-const std::vector<std::string>& camera_names();        // iso, front, side, top
+const std::vector<std::string>& color_field_names();  // none, twist, bending, stress, shear, von-mises
+const std::vector<std::string>& camera_names();       // iso, front, side, top
 
 struct CustomMaterial {
-  double E_gpa = 200.0;          // Young's modulus, GPa, (0, 10000]
-  double nu = 0.3;               // Poisson ratio, (-1, 0.5)
-  double density = 7800.0;       // kg/m^3, [0, 1e5]
+  double E_gpa = 200.0;     // Young's modulus, GPa, (0, 10000]
+  double nu = 0.3;          // Poisson ratio, (-1, 0.5)
+  double density = 7800.0;  // kg/m^3, [0, 1e5]
   // Strengths (MODEL.md §8), MPa: 0 < yield <= ultimate, 0 < endurance <= ultimate.
   double yield_mpa = 500.0;
   double ultimate_mpa = 700.0;
@@ -47,20 +47,20 @@ struct StrengthOverride {
 // The design review (verdict panel, design-space map; MODEL.md §8): the theta
 // range assessed and the criteria's parameters, as `kneering-cli assess`.
 struct ReviewSettings {
-  double theta_min_deg = 0.0;        // [0, 120), < theta_max_deg
-  double theta_max_deg = 120.0;      // (0, 120]
-  double theta_step_deg = 2.0;       // [0.5, 20] deg
-  double safety_target = 1.5;        // pass when n >= target, [1, 10]
+  double theta_min_deg = 0.0;          // [0, 120), < theta_max_deg
+  double theta_max_deg = 120.0;        // (0, 120]
+  double theta_step_deg = 2.0;         // [0.5, 20] deg
+  double safety_target = 1.5;          // pass when n >= target, [1, 10]
   double sensor_resolution_mm = 0.01;  // displacement sensor resolution delta, (0, 1] mm
   friend bool operator==(const ReviewSettings&, const ReviewSettings&) = default;
 };
 
 struct SolverSettings {
   Formulation formulation = Formulation::Quaternion;
-  int nodes = ShootingOptions{}.nodes;                    // [2, 200]
+  int nodes = ShootingOptions{}.nodes;                          // [2, 200]
   int steps_per_segment = ShootingOptions{}.steps_per_segment;  // [1, 10000]
-  double tolerance = ShootingOptions{}.tolerance;         // (0, 1e-2]
-  int max_iterations = ShootingOptions{}.max_iterations;  // [1, 1000]
+  double tolerance = ShootingOptions{}.tolerance;               // (0, 1e-2]
+  int max_iterations = ShootingOptions{}.max_iterations;        // [1, 1000]
   JacobianKind jacobian = ShootingOptions{}.jacobian;
   friend bool operator==(const SolverSettings&, const SolverSettings&) = default;
 };
@@ -76,37 +76,37 @@ struct ViewSettings {
 };
 
 struct SweepSettings {
-  double step_deg = 2.0;         // theta sampling of the plots, [0.5, 20] deg
+  double step_deg = 2.0;  // theta sampling of the plots, [0.5, 20] deg
   friend bool operator==(const SweepSettings&, const SweepSettings&) = default;
 };
 
 // The wearer (MODEL.md §9); the defaults are the paper's subject.
 struct SubjectSettings {
-  std::string name;                       // from a population row, or empty
-  double height_m = kReferenceHeight;     // [0.5, 2.5]
+  std::string name;                          // from a population row, or empty
+  double height_m = kReferenceHeight;        // [0.5, 2.5]
   double body_mass_kg = kReferenceBodyMass;  // [10, 300]
-  std::optional<double> knee_scale;       // [0.5, 2]; default H / 1.645 m
+  std::optional<double> knee_scale;          // [0.5, 2]; default H / 1.645 m
   Subject value() const;
   friend bool operator==(const SubjectSettings&, const SubjectSettings&) = default;
 };
 
 // Symmetric manufacturing tolerances of the verdict (MODEL.md §9); all zero: nominal only.
 struct ToleranceSettings {
-  double h_mm = 0, b_mm = 0, R_mm = 0;    // [0, half the nominal]
-  double E_pct = 0, yield_pct = 0;        // [0, 50]
+  double h_mm = 0, b_mm = 0, R_mm = 0;  // [0, half the nominal]
+  double E_pct = 0, yield_pct = 0;      // [0, 50]
   bool empty() const { return h_mm == 0 && b_mm == 0 && R_mm == 0 && E_pct == 0 && yield_pct == 0; }
   ToleranceBox box() const;
   friend bool operator==(const ToleranceSettings&, const ToleranceSettings&) = default;
 };
 
 struct DesignState {
-  double theta_deg = 30.0;       // flexion, [0, 120] deg
-  std::string material = "steel";  // material_names()
-  CustomMaterial custom;         // used when material == "custom"
-  StrengthOverride strength;     // overrides of a standard material's strengths
-  double aspect = 10.0;          // b/h, [1, 20]; b = aspect * h (MODEL.md §2)
-  double h_mm = 0.635;           // section thickness, mm
-  double R_mm = 76.2;            // ring radius, mm
+  double theta_deg = 30.0;                // flexion, [0, 120] deg
+  std::string material = "steel";         // material_names()
+  CustomMaterial custom;                  // used when material == "custom"
+  StrengthOverride strength;              // overrides of a standard material's strengths
+  double aspect = 10.0;                   // b/h, [1, 20]; b = aspect * h (MODEL.md §2)
+  double h_mm = 0.635;                    // section thickness, mm
+  double R_mm = 76.2;                     // ring radius, mm
   KneeModel knee_model = KneeModel::Pin;  // drawn knee; the ring couples to Model 3 or the pin
   Offsets offsets = Offsets::Paper;
   Torsion torsion = Torsion::SaintVenant;

@@ -17,8 +17,8 @@ nlohmann::ordered_json to_json(const DesignState& s);
 // a wrong format/version and values out of range throw InvalidInput naming the key.
 DesignState from_json(const nlohmann::json& j);
 
-std::string to_json_text(const DesignState& s);            // pretty-printed, 2 spaces
-DesignState from_json_text(const std::string& text);       // parse errors -> InvalidInput
+std::string to_json_text(const DesignState& s);       // pretty-printed, 2 spaces
+DesignState from_json_text(const std::string& text);  // parse errors -> InvalidInput
 
 // A session: the current design and the design pinned as A for comparison
 // (key "pinned": the same keys as the top level, without format and version).

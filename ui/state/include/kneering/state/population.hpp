@@ -13,20 +13,20 @@ namespace kneering::state {
 struct PopulationRow {
   std::string subject;
   double height_m = 0, body_mass_kg = 0, knee_scale = 0;
-  bool over_motion = false;           // strength, fatigue, burden over its recording
-  Band band = Band::Info;             // its verdict (worst over the corners)
-  double yield_safety_factor = 0;     // worst over the corners
+  bool over_motion = false;        // strength, fatigue, burden over its recording
+  Band band = Band::Info;          // its verdict (worst over the corners)
+  double yield_safety_factor = 0;  // worst over the corners
   double fatigue_safety_factor = 0;
-  double max_d_tau_a = 0;             // N m
-  std::string worst_corner;           // of its verdict ("nominal" without tolerances)
+  double max_d_tau_a = 0;    // N m
+  std::string worst_corner;  // of its verdict ("nominal" without tolerances)
 };
 
 struct PopulationData {
-  std::vector<PopulationRow> rows;    // in the file's order
-  int governing = -1;                 // row with the worst verdict (ties: smallest min(n_y, n_f))
-  std::string yield_subject;          // where n_y is smallest
-  Band overall = Band::Info;          // the population's verdict: the worst row's
-  std::string message;                // why there is no result (a solve failed, cancelled)
+  std::vector<PopulationRow> rows;  // in the file's order
+  int governing = -1;               // row with the worst verdict (ties: smallest min(n_y, n_f))
+  std::string yield_subject;        // where n_y is smallest
+  Band overall = Band::Info;        // the population's verdict: the worst row's
+  std::string message;              // why there is no result (a solve failed, cancelled)
   bool cancelled = false;
   double wall_time_s = 0;
 };

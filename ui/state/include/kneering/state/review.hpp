@@ -25,17 +25,17 @@ struct VerdictRow {
   std::string criterion;  // "Strength", ...
   std::string value;      // the number(s) shown, with units
   Band band = Band::Info;
-  std::string how;        // tooltip: how the number is computed and banded
+  std::string how;  // tooltip: how the number is computed and banded
 };
 
 struct VerdictData {
-  std::vector<VerdictRow> rows;      // strength, fatigue, validity, sensor, burden
-  Band overall = Band::Info;         // the worst criterion's band (Info if none)
-  std::vector<std::string> warnings; // validity warnings of §8, one line each
-  double yield_safety_factor = 0;    // n_y, minimum over the range
-  double fatigue_safety_factor = 0;  // n_f of the worst cycle
-  double theta_max_safe_deg = 0;     // largest theta with n_y >= target (NaN: none)
-  std::string message;               // empty, or why there is no verdict (solve failed, ...)
+  std::vector<VerdictRow> rows;       // strength, fatigue, validity, sensor, burden
+  Band overall = Band::Info;          // the worst criterion's band (Info if none)
+  std::vector<std::string> warnings;  // validity warnings of §8, one line each
+  double yield_safety_factor = 0;     // n_y, minimum over the range
+  double fatigue_safety_factor = 0;   // n_f of the worst cycle
+  double theta_max_safe_deg = 0;      // largest theta with n_y >= target (NaN: none)
+  std::string message;                // empty, or why there is no verdict (solve failed, ...)
   double wall_time_s = 0;
   // With tolerances (MODEL.md §9): the corner of the worst verdict and a line saying what governs.
   std::string governing_corner;
@@ -65,10 +65,10 @@ DesignSpaceGrid design_space_grid();
 
 struct DesignSpaceCell {
   double aspect = 0, h_mm = 0;
-  bool solved = false;          // false: the solve failed (message) or not computed (cancelled)
+  bool solved = false;  // false: the solve failed (message) or not computed (cancelled)
   double yield_safety_factor = 0;
   double angle_resolution_30_deg = 0;  // delta theta at 30 deg (or the range's nearest angle)
-  Band band = Band::Info;       // of the yield safety factor
+  Band band = Band::Info;              // of the yield safety factor
   std::string message;
 };
 
@@ -77,7 +77,7 @@ struct DesignSpace {
   std::vector<DesignSpaceCell> cells;  // row-major: cells[i_h * aspects.size() + i_aspect]
   std::string material;
   double R_mm = 0, safety_target = 1.5;
-  int done = 0;                 // cells computed
+  int done = 0;  // cells computed
   bool cancelled = false;
   double wall_time_s = 0;
   const DesignSpaceCell& at(std::size_t i_h, std::size_t i_aspect) const {

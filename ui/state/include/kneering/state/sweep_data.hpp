@@ -7,14 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "kneering/studies/figure_data.hpp"
 #include "kneering/state/design_state.hpp"
+#include "kneering/studies/figure_data.hpp"
 
 namespace kneering::state {
 
 struct SweepData {
-  std::vector<double> theta_deg;                 // the grid, 0..120 deg by sweep.step_deg
-  std::vector<double> contact_mm[3];             // Models 1, 2, 3, on the grid (mm from the IPTC)
+  std::vector<double> theta_deg;                           // the grid, 0..120 deg by sweep.step_deg
+  std::vector<double> contact_mm[3];                       // Models 1, 2, 3, on the grid (mm from the IPTC)
   std::vector<double> f_n_free, f_theta_free, tau_a_free;  // without the ring, on the grid (N, N, N m)
   // Ring results on the converged prefix of the grid (the sweep stops at the
   // first failure or when cancelled): theta_deg[0 .. ring_count).
@@ -24,7 +24,7 @@ struct SweepData {
   std::vector<double> sigma_max_MPa, tau_max_MPa, von_mises_MPa;  // peaks along the ring (section_stress.hpp)
   std::optional<double> yield_MPa, endurance_MPa;  // the material's sigma_y, sigma_e: lines on the stress plot
   bool cancelled = false;
-  std::string message;                            // empty, or why the ring sweep stopped
+  std::string message;  // empty, or why the ring sweep stopped
   double wall_time_s = 0;
 
   bool complete() const { return !cancelled && ring_count == theta_deg.size(); }

@@ -33,7 +33,7 @@ class ControlsPanel : public QWidget {
   // Shows s (validated: throws InvalidInput) without emitting state_changed.
   void set_state(const state::DesignState& s);
   void set_theta_deg(double deg);  // as if the user moved the slider
-  void set_playing(bool on);  // shows the play button's state (no signal)
+  void set_playing(bool on);       // shows the play button's state (no signal)
   bool playing() const;
   // Nonzero while a slider is dragged, one number per drag (undo merges a drag's edits).
   int drag_serial() const { return dragging_ ? drag_serial_ : 0; }

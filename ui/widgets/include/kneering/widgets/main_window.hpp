@@ -97,7 +97,7 @@ class MainWindow : public QMainWindow {
   bool open_motion(const QString& path, QString* error);
   void close_motion();  // back to the θ slider and the paper's constant rate
   bool motion_loaded() const;
-  void toggle_playback();  // Space
+  void toggle_playback();   // Space
   void step_frames(int n);  // arrow keys: ± samples of the motion or of the cycle (0.5°)
   void set_presentation(bool on);
   long frames_skipped() const { return frames_skipped_; }  // playback frames dropped while the solver was busy

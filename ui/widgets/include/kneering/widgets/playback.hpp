@@ -52,10 +52,10 @@ class Playback : public QObject {
   void set_track(Track track);  // pauses, goes to t = 0
   const Track& track() const { return track_; }
   bool playing() const { return playing_; }
-  double time() const;          // s, in [0, duration]
+  double time() const;  // s, in [0, duration]
   double speed() const { return speed_; }
   bool loop() const { return loop_; }
-  int frame() const;            // the sample at or before time()
+  int frame() const;  // the sample at or before time()
   // Frames emitted while playing and frames the window reported shown
   // (the difference was skipped because the solver was busy).
   long frames_emitted() const { return emitted_; }
@@ -65,16 +65,16 @@ class Playback : public QObject {
   void pause();
   void toggle();
   void set_playing(bool on) { on ? play() : pause(); }
-  void step(int frames);        // ± samples; keeps playing if it was
-  void seek(double t);          // emits frame_changed
-  void set_speed(double s);     // clamped to [kMinSpeed, kMaxSpeed]
+  void step(int frames);     // ± samples; keeps playing if it was
+  void seek(double t);       // emits frame_changed
+  void set_speed(double s);  // clamped to [kMinSpeed, kMaxSpeed]
   void set_loop(bool on);
 
  signals:
   // The θ(t), ω(t), α(t) to show now.
   void frame_changed(double t, double theta_deg, double omega, double alpha);
   void playing_changed(bool playing);
-  void settings_changed();      // speed or loop
+  void settings_changed();  // speed or loop
 
  private:
   void tick();
@@ -82,7 +82,7 @@ class Playback : public QObject {
   Track track_;
   QTimer* timer_;
   QElapsedTimer clock_;
-  double t0_ = 0;               // time at clock_ start
+  double t0_ = 0;  // time at clock_ start
   double speed_ = 1.0;
   bool loop_ = true, playing_ = false;
   long emitted_ = 0;

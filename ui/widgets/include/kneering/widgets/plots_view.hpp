@@ -4,8 +4,8 @@
 #include <optional>
 #include <vector>
 
-#include "kneering/studies/figure_data.hpp"
 #include "kneering/scene/charts.hpp"
+#include "kneering/studies/figure_data.hpp"
 #include "kneering/widgets/vtk_gl_widget.hpp"
 
 class vtkContextActor;
@@ -53,10 +53,10 @@ class PlotsView : public VtkGlWidget {
   std::optional<double> marker_;
   std::vector<int> visible_;
   void settle();
-  int settle_left_ = 0;                   // renders left to reach a stable layout
+  int settle_left_ = 0;                     // renders left to reach a stable layout
   std::vector<scene::PanelLayout> layout_;  // of the previous render while settling
-  long drawn_at_ = 0;                     // framesRendered() when the last change is drawn
-  int min_panel_w_ = 0, min_panel_h_ = 0;  // 0: no grid rule
+  long drawn_at_ = 0;                       // framesRendered() when the last change is drawn
+  int min_panel_w_ = 0, min_panel_h_ = 0;   // 0: no grid rule
   int columns_ = 0, rows_ = 0;
   bool dark_ = false;
   double font_scale_ = 1.0;

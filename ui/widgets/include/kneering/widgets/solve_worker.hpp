@@ -19,15 +19,15 @@
 namespace kneering::widgets {
 
 struct SolveResult {
-  quint64 id = 0;                 // the request's number
-  state::DesignState state;       // the inputs
-  bool usable = false;            // ring converged and inputs valid
-  std::string error;              // invalid input message, or the solver's failure report
-  RingSolution ring;              // when usable
-  KneeKinematics knee;            // of state.knee_model at theta
+  quint64 id = 0;                      // the request's number
+  state::DesignState state;            // the inputs
+  bool usable = false;                 // ring converged and inputs valid
+  std::string error;                   // invalid input message, or the solver's failure report
+  RingSolution ring;                   // when usable
+  KneeKinematics knee;                 // of state.knee_model at theta
   KneeForces without_ring, with_ring;  // (6a-c)
-  PeakStress stress;              // peaks along the ring (section_stress.hpp), when usable
-  double wall_time_s = 0;         // whole request (solve + dynamics)
+  PeakStress stress;                   // peaks along the ring (section_stress.hpp), when usable
+  double wall_time_s = 0;              // whole request (solve + dynamics)
 };
 using SolveResultPtr = std::shared_ptr<const SolveResult>;
 

@@ -1,0 +1,141 @@
+// kneering-cli fea: the 3D check (MODEL.md §9, docs/FEA.md). The ring as a
+// solid solved by CalculiX (one NLGEOM step per angle), beside the rod.
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "kneering/common/units.hpp"
+#include "kneering/fea/fea_cache.hpp"
+#include "kneering/fea/fea_run.hpp"
+#include "kneering/fea/fea_vtu.hpp"
+
+namespace kneering::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+inline constexpr int kExitNoSolver = 4;  // ccx is not installed
+
+struct FeaArgs {
+  std::string theta = "30:120:30";
+  std::string mesh = fea::to_string(fea::MeshSize{});
+  std::string element = "C3D20R";
+  double increment = 0.1;
+  double grading = fea::RingFeaOptions{}.end_grading;
+  std::optional<std::string> out;
+  bool no_cache = false;
+  RingCliOptions ring;
+  Format format = Format::Csv;
+};
+
+double rel(double fea_value, double rod_value) {
+  return rod_value != 0 ? (fea_value - rod_value) / std::abs(rod_value) : std::nan("");
+}
+
+Table fea_table(const std::vector<double>& deg, const fea::RingFeaResult& f, const std::vector<fea::RodCheck>& rod) {
+  Table t;
+  t.columns = {"theta_deg",    "fea_Xe_mm",   "rod_Xe_mm",           "Xe_rel_diff",         "fea_Mt_Nm",
+               "rod_Mt_Nm",    "Mt_rel_diff", "fea_vm_interior_MPa", "rod_vm_interior_MPa", "vm_interior_rel_diff",
+               "fea_foot_Fx_N"};
+  for (size_t k = 0; k < deg.size(); ++k) {
+    const fea::RingFeaAngle& a = f.angles[k];
+    t.rows.push_back({deg[k], m_to_mm(a.Xe), m_to_mm(rod[k].Xe), rel(a.Xe, rod[k].Xe), a.Mt, rod[k].Mt,
+                      rel(a.Mt, rod[k].Mt), a.vm_interior * 1e-6, rod[k].vm_interior * 1e-6,
+                      rel(a.vm_interior, rod[k].vm_interior), a.foot_force.x()});
+  }
+  t.summary["mesh"] = fea::to_string(f.mesh);
+  t.summary["element"] = f.element;
+  t.summary["grading"] = f.end_grading;
+  t.summary["nodes"] = f.nodes;
+  t.summary["elements"] = f.elements;
+  t.summary["ccx_time_s"] = f.ccx_time_s;
+  return t;
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+  if (!f) throw std::runtime_error("cannot write " + p.string());
+}
+
+// One .vtu per angle, named after it (ring_theta60.vtu).
+void write_vtus(const fs::path& dir, const std::vector<double>& deg, const fea::HexMesh& mesh,
+                const std::vector<fea::FrdStep>& steps) {
+  for (size_t k = 0; k < deg.size() && k < steps.size(); ++k) {
+    std::ostringstream name;
+    name << "ring_theta" << format_number(deg[k]) << ".vtu";
+    write_text(dir / name.str(), fea::vtu_text(mesh, steps[k]));
+  }
+}
+
+int run_fea(const FeaArgs& a) {
+  const std::vector<double> deg = parse_range_deg(a.theta, "--theta-deg");
+  const RingDesign design = ring_design(a.ring);
+  fea::RingFeaOptions o;
+  o.mesh = fea::parse_mesh_size(a.mesh);
+  o.element = a.element;
+  if (!(a.increment > 0 && a.increment <= 1))
+    throw InvalidInput("--increment " + format_number(a.increment) + " is out of range (0, 1]");
+  o.increment = a.increment;
+  if (!(a.grading >= 0 && a.grading <= 0.9))
+    throw InvalidInput("--grading " + format_number(a.grading) + " is out of range [0, 0.9]");
+  o.end_grading = a.grading;
+  std::vector<double> thetas;
+  for (double d : deg) thetas.push_back(deg_to_rad(d));
+  fea::ring_deck(design, thetas, o);  // bad input (exit 2) before anything runs or is written
+  if (!fea::find_ccx()) {
+    std::cerr << "kneering-cli: fea: CalculiX (ccx) not found: install the Debian package " << fea::kCcxPackage
+              << " (scripts/install-deps.sh)\n";
+    return kExitNoSolver;
+  }
+  const fs::path dir =
+      a.out ? fs::path(*a.out) : fs::temp_directory_path() / ("kneering-fea-" + std::to_string(::getpid()));
+  std::vector<fea::FrdStep> steps;
+  fea::HexMesh mesh;
+  fea::RingFeaResult f;
+  try {
+    f = fea::run_ring_fea(design, thetas, o, dir, "ring", a.out ? &steps : nullptr, &mesh);
+  } catch (const fea::FeaNotConverged& e) {
+    if (!a.out) fs::remove_all(dir);
+    std::cerr << "kneering-cli: fea: not converged: " << e.what() << "\n";
+    return kExitNotConverged;
+  }
+  if (!a.out) fs::remove_all(dir);
+  const std::vector<fea::RodCheck> rod = fea::rod_check(design, thetas, 0);
+  if (a.out) write_vtus(dir, deg, mesh, steps);
+  Table t = fea_table(deg, f, rod);
+  if (!a.no_cache) t.summary["cache_file"] = fea::store_fea(design, f, rod).string();
+  std::ostringstream out;
+  write_table(t, a.format, out);
+  std::cout << out.str();
+  return kExitOk;
+}
+
+}  // namespace
+
+Command register_fea(CLI::App& app) {
+  auto args = std::make_shared<FeaArgs>();
+  CLI::App* sub = app.add_subcommand("fea", "3D check: the ring as a solid in CalculiX beside the rod (docs/FEA.md)");
+  sub->add_option("--theta-deg", args->theta, "flexion angles A:B:STEP or one value, deg [0, 150]")
+      ->capture_default_str();
+  sub->add_option("--mesh", args->mesh, "elements NSxNWxNT: along the arc x across b x through h")
+      ->capture_default_str();
+  sub->add_option("--element", args->element, "C3D20R (reduced integration) or C3D20")->capture_default_str();
+  sub->add_option("--increment", args->increment, "ccx increment, fraction of each angle step (0, 1]")
+      ->capture_default_str();
+  sub->add_option("--grading", args->grading,
+                  "element length at the feet (1 - g) and mid-arc (1 + g) times uniform, [0, 0.9]")
+      ->capture_default_str();
+  sub->add_option("--out", args->out, "keep the deck (ring.inp), ccx's ring.frd/.dat/.log and ring_theta<A>.vtu here");
+  sub->add_flag("--no-cache", args->no_cache, "do not store the result in the per-design cache");
+  add_format_option(sub, args->format);
+  add_ring_options(sub, args->ring);
+  return {sub, [args] { return run_fea(*args); }};
+}
+
+}  // namespace kneering::cli

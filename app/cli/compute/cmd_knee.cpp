@@ -1,0 +1,81 @@
+// kneering-cli knee: kinematics of Models 1, 2, 3 (Section II.B, docs/CLI.md#knee).
+#include <iostream>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "kneering/common/errors.hpp"
+#include "kneering/common/units.hpp"
+#include "kneering/knee/knee_kinematics.hpp"
+
+namespace kneering::cli {
+
+namespace {
+
+struct KneeOptions {
+  std::string model = "3";
+  std::string theta_deg = "0:120:5";
+  double theta_t_deg = 20;
+  double omega = LegBody{}.omega;
+  Format format = Format::Csv;
+  CLI::Option* theta_t_option = nullptr;
+  KneeGeometryCliOptions geometry;
+  SubjectCliOptions subject;  // --height-m, --knee-scale
+};
+
+int run_knee(const KneeOptions& o) {
+  const KneeModel model = knee_model_from_string(o.model);
+  const std::vector<double> thetas = parse_range_deg(o.theta_deg, "--theta-deg");
+  require_in_range("--theta-t-deg", o.theta_t_deg, kThetaMinDeg, kThetaMaxDeg, "deg");
+  require_in_range("--omega-rad-s", o.omega, -100, 100, "rad/s");
+  if (o.theta_t_option->count() > 0 && model != KneeModel::TwoCircles)
+    throw InvalidInput("--theta-t-deg applies to --model 1 only (got --model " + o.model + ")");
+  KneeGeometry g;
+  g.theta_t = deg_to_rad(o.theta_t_deg);
+  g = subject_knee(knee_geometry(o.geometry, g), subject(o.subject));
+
+  Table t;
+  t.columns = {"theta_deg", "contact_mm",  "s_roll_mm",    "s_slide_mm", "h_mm",
+               "rho_mm",    "v_roll_mm_s", "v_slide_mm_s", "ratio"};
+  double row_sum = 0;
+  for (double deg : thetas) {
+    const KneeKinematics k = knee_kinematics(model, deg_to_rad(deg), g, o.omega);
+    t.rows.push_back({deg, m_to_mm(k.contact), m_to_mm(k.s_roll), m_to_mm(k.s_slide), m_to_mm(k.h), m_to_mm(k.rho),
+                      m_to_mm(k.v_roll), m_to_mm(k.v_slide), k.ratio});
+    row_sum += k.ratio;
+  }
+  // Mean of v_roll/v_slide, uniform in theta over [first, last] (inf for Model 2).
+  t.summary["mean_ratio"] =
+      mean_velocity_ratio(model, deg_to_rad(thetas.front()), deg_to_rad(thetas.back()), g, o.omega);
+  t.summary["mean_ratio_from_deg"] = thetas.front();
+  t.summary["mean_ratio_to_deg"] = thetas.back();
+  t.summary["mean_ratio_rows"] = row_sum / static_cast<double>(thetas.size());
+  t.summary["model"] = o.model;
+
+  std::ostringstream out;
+  write_table(t, o.format, out);
+  std::cout << out.str();
+  return kExitOk;
+}
+
+}  // namespace
+
+Command register_knee(CLI::App& app) {
+  auto o = std::make_shared<KneeOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "knee", "Knee kinematics of Models 1, 2, 3: contact, s_roll, s_slide, h, rho, v_roll, v_slide, ratio");
+  sub->add_option("--model", o->model, "1 (two circles) | 2 (ellipse, rolling) | 3 (ellipse, rolling and sliding)")
+      ->check(CLI::IsMember({"1", "2", "3"}))
+      ->capture_default_str();
+  sub->add_option("--theta-deg", o->theta_deg, "flexion angles A:B:STEP or one value, deg, within [0, 150]")
+      ->capture_default_str();
+  o->theta_t_option =
+      sub->add_option("--theta-t-deg", o->theta_t_deg, "Model 1: switch from r2 to r1 at this angle, deg [0, 150]")
+          ->capture_default_str();
+  sub->add_option("--omega-rad-s", o->omega, "flexion rate omega, rad/s [-100, 100]")->capture_default_str();
+  add_knee_geometry_options(sub, o->geometry);
+  add_subject_options(sub, o->subject, false);
+  add_format_option(sub, o->format);
+  return {sub, [o] { return run_knee(*o); }};
+}
+
+}  // namespace kneering::cli

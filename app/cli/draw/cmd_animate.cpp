@@ -1,0 +1,373 @@
+// kneering-cli animate: the knee close-up, the ring scene or both rendered
+// once per sample of theta (a sweep or a recorded motion) into numbered PNGs
+// or an Ogg/Theora video, headless (docs/CLI.md "animate", docs/RENDERING.md
+// "Animations"). Nothing appears at --out unless every frame was written: the
+// frames go to a temporary directory or file beside it, renamed at the end;
+// Ctrl-C (SIGINT) or SIGTERM stop at the next frame and remove it.
+#include <unistd.h>
+#include <vtkImageData.h>
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "cli_common.hpp"
+#include "frame_sink.hpp"
+#include "headless_render.hpp"
+#include "interrupt.hpp"
+#include "kneering/common/errors.hpp"
+#include "kneering/common/units.hpp"
+#include "kneering/motion/motion_file.hpp"
+#include "output_directory.hpp"
+#include "output_files.hpp"
+#include "view_render.hpp"
+
+namespace kneering::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct AnimateArgs {
+  std::optional<std::string> theta_deg;  // A:B:STEP; neither this nor --motion: 0 -> 120 -> 0 by 2 deg
+  std::optional<std::string> motion;
+  std::optional<std::string> coordinate;
+  std::optional<int> flexion_sign;
+  std::string out_of_range = "clamp";
+  std::string out;
+  double fps = 25;
+  std::string view = "both";
+  std::string size = "1280x720";
+  std::string camera = "iso";
+  std::string color_by = "none";
+  double thickness_scale = 1.0;
+  std::optional<std::string> knee_model;
+  std::optional<std::string> knee_models;
+  std::string name = "frame_{frame:04}.png";
+  std::optional<std::string> label_boxes;  // --label-boxes FILE.json: every frame's texts
+  ImageCliOptions image;                   // --background, --scale
+  RingCliOptions ring;
+};
+
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void on_signal(int) { g_stop = 1; }
+
+// The samples: theta (rad), and t (s) for a motion.
+struct Samples {
+  std::vector<double> theta;
+  std::vector<double> t;      // empty for a sweep
+  std::vector<double> omega;  // rad/s per sample (the sweep: LegBody's)
+  std::vector<bool> clamped;
+};
+
+Samples sweep_samples(const std::optional<std::string>& range) {
+  Samples s;
+  if (range) {
+    for (double d : parse_range_deg(*range, "--theta-deg", kThetaMinDeg, kThetaMaxDeg))
+      s.theta.push_back(deg_to_rad(d));
+  } else {
+    for (int d = 0; d <= 120; d += 2) s.theta.push_back(deg_to_rad(d));  // the flexion cycle 0 -> 120 -> 0
+    for (int d = 118; d >= 0; d -= 2) s.theta.push_back(deg_to_rad(d));
+  }
+  s.omega.assign(s.theta.size(), LegBody{}.omega);
+  s.clamped.assign(s.theta.size(), false);
+  return s;
+}
+
+Samples motion_samples(const AnimateArgs& a) {
+  MotionReadOptions o;
+  o.coordinate = a.coordinate;
+  o.flexion_sign = a.flexion_sign;
+  o.out_of_range = out_of_range_from_string(a.out_of_range);
+  Motion m = read_motion(*a.motion, o);
+  for (const std::string& w : m.warnings) std::cerr << "kneering-cli animate: warning: " << w << "\n";
+  Samples s{m.theta, m.t, {}, m.out_of_range};
+  // omega for the velocity arrows: central differences (one-sided at the ends).
+  const size_t n = s.theta.size();
+  for (size_t i = 0; i < n; ++i) {
+    const size_t i0 = i == 0 ? 0 : i - 1, i1 = i + 1 == n ? i : i + 1;
+    double w = (s.theta[i1] - s.theta[i0]) / (s.t[i1] - s.t[i0]);
+    s.omega.push_back(std::clamp(w, -100.0, 100.0));  // knee_kinematics' range
+  }
+  return s;
+}
+
+// "{frame}" or "{frame:0N}" (N in 1..9) exactly once, ending in .png, no directory.
+struct NameTemplate {
+  std::string head, tail;
+  int width = 0;
+  std::string operator()(int i) const {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%0*d", width, i);
+    return head + buf + tail;
+  }
+};
+
+NameTemplate parse_name(const std::string& t) {
+  const auto bad = [&](const std::string& why) { return InvalidInput("--name '" + t + "': " + why); };
+  if (t.find('/') != std::string::npos) throw bad("a file name without a directory is expected");
+  const size_t open = t.find("{frame");
+  if (open == std::string::npos) throw bad("must contain {frame} or {frame:0N}, e.g. knee_{frame:04}.png");
+  const size_t close = t.find('}', open);
+  if (close == std::string::npos) throw bad("unclosed {frame");
+  if (t.find("{frame", close) != std::string::npos) throw bad("{frame} must appear once");
+  NameTemplate n{t.substr(0, open), t.substr(close + 1), 0};
+  const std::string spec = t.substr(open + 6, close - open - 6);
+  if (!spec.empty()) {
+    if (spec.size() != 3 || spec[0] != ':' || spec[1] != '0' || spec[2] < '1' || spec[2] > '9')
+      throw bad("the width must be {frame:0N} with N in 1..9");
+    n.width = spec[2] - '0';
+  }
+  if (n.tail.size() < 4 || n.tail.compare(n.tail.size() - 4, 4, ".png") != 0) throw bad("must end in .png");
+  return n;
+}
+
+// The output as a whole: a directory of frames or a video file, written under
+// a temporary name beside the target and renamed by commit(); removed otherwise.
+class PendingOutput {
+ public:
+  PendingOutput(const std::string& out, bool video) : target_(out), video_(video) {
+    std::error_code ec;
+    const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+    check_output_directory(dir.string(), "--out");  // created (with its parents) by open()
+    if (video && fs::is_directory(target_, ec))
+      throw InvalidInput("--out '" + out + "' is a directory, not a .ogv file");
+    if (!video && fs::exists(target_, ec) && !(fs::is_directory(target_, ec) && fs::is_empty(target_, ec)))
+      throw InvalidInput("--out '" + out + "' exists and is not an empty directory (frames are never mixed into one)");
+    std::string name = ".";
+    name.append(target_.filename().string()).append(".partial").append(std::to_string(getpid()));
+    temp_ = dir / name;
+  }
+  // Creates the temporary directory (frames) or nothing (the video file is created by its writer).
+  void open() {
+    make_output_directory(temp_.parent_path().string(), "--out");
+    if (!video_) fs::create_directory(temp_);
+  }
+  const fs::path& temp() const { return temp_; }
+  void commit() {
+    std::error_code ec;
+    if (!video_ && fs::is_directory(target_, ec)) fs::remove(target_, ec);  // empty, checked above
+    fs::rename(temp_, target_);
+    committed_ = true;
+  }
+  ~PendingOutput() {
+    if (committed_) return;
+    std::error_code ec;
+    fs::remove_all(temp_, ec);
+  }
+  PendingOutput(const PendingOutput&) = delete;
+  PendingOutput& operator=(const PendingOutput&) = delete;
+
+ private:
+  fs::path target_, temp_;
+  bool video_;
+  bool committed_ = false;
+};
+
+bool is_video(const std::string& out) {
+  const std::string ext = fs::path(out).extension().string();
+  if (ext == ".ogv") return true;
+  for (const char* e : {".mp4", ".avi", ".mov", ".mkv", ".webm", ".gif", ".png", ".ogg"})
+    if (ext == e)
+      throw InvalidInput("--out '" + out + "': " + ext +
+                         " is not written (allowed: a directory for PNG frames, or FILE.ogv; "
+                         "Debian's VTK has no FFMPEG writer)");
+  return false;
+}
+
+void progress(const char* what, int done, int total) {
+  const int every = std::max(1, total / 20);
+  if (done == total || done % every == 0)
+    std::cerr << "kneering-cli animate: " << what << " " << done << "/" << total << "\n";
+}
+
+std::string caption(const Samples& s, size_t i) {
+  if (s.t.empty()) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "t = %.3f s%s", s.t[i], s.clamped[i] ? "  (clamped to [0, 150]°)" : "");
+  return buf;
+}
+
+// Everything validated before solving, rendering or writing anything.
+struct AnimatePlan {
+  ViewKind view = ViewKind::Both;
+  ImageSize size;
+  ImageStyle style;
+  scene::CameraPreset camera = scene::CameraPreset::Iso;
+  scene::SceneOptions opt;
+  RingDesign design;
+  KneeModel knee = KneeModel::RollingSliding;
+  std::vector<KneeModel> models = {KneeModel::Pin, KneeModel::RollingSliding};
+  NameTemplate name;
+  bool video = false;
+  Samples samples;
+};
+
+AnimatePlan plan_animate(const AnimateArgs& a) {
+  AnimatePlan p;
+  require_in_range("--fps", a.fps, 1, 120, "frames/s");
+  p.view = view_from_string(a.view, "--view");
+  p.size = parse_size(a.size, "--size");
+  p.style = image_style(a.image, p.size);
+  p.camera = with_flag("--camera", [&] { return scene::camera_from_string(a.camera); });
+  p.opt.color = with_flag("--color-by", [&] { return scene::color_field_from_string(a.color_by); });
+  require_in_range("--thickness-scale", a.thickness_scale, 1, 100);
+  p.opt.thickness_exaggeration = a.thickness_scale;
+  p.design = ring_design(a.ring);
+  p.knee = with_flag("--knee-model", [&] {
+    if (!a.knee_model) return p.design.knee == KneeJoint::Bio ? KneeModel::RollingSliding : KneeModel::Pin;
+    return knee_model_from_string(*a.knee_model);
+  });
+  if (a.knee_models)
+    p.models = with_flag("--knee-models", [&] { return scene::knee_models_from_string(*a.knee_models); });
+  else if (p.view == ViewKind::Both || a.knee_model)  // --view knee --knee-model 1 draws Model 1
+    p.models = {p.knee};
+  p.name = parse_name(a.name);
+  p.video = is_video(a.out);
+  if (p.video && a.name != AnimateArgs{}.name)
+    throw InvalidInput("--name applies to PNG frames, not to --out FILE.ogv");
+  if (p.video && (p.size.width % 2 || p.size.height % 2))
+    throw InvalidInput("--size " + a.size + ": a Theora video needs an even width and height");
+  if (p.video && p.style.background == Background::Transparent)
+    throw InvalidInput("--background transparent: a Theora video has no alpha (use PNG frames, or light or dark)");
+  if (a.label_boxes) check_writable(*a.label_boxes, "--label-boxes");
+  p.samples = a.motion ? motion_samples(a) : sweep_samples(a.theta_deg);
+  return p;
+}
+
+// The ring at every sample, warm-started from frame to frame (RingModel::sweep);
+// an exit code if interrupted or not converged.
+std::optional<int> solve_ring(const AnimateArgs& a, const AnimatePlan& p, std::vector<RingSolution>& ring) {
+  if (!shows_ring(p.view)) return std::nullopt;
+  const Samples& s = p.samples;
+  const int n = static_cast<int>(s.theta.size());
+  const RingModel model(p.design, shooting_options(a.ring), formulation(a.ring));
+  ring = model.sweep(s.theta, [&](int done, int total) {
+    progress("ring solved", done, total);
+    return !g_stop;
+  });
+  if (g_stop) {
+    std::cerr << "kneering-cli animate: interrupted; nothing written\n";
+    return kExitInterrupted;
+  }
+  if (static_cast<int>(ring.size()) < n || !ring.back().summary.IsSolutionUsable()) {
+    const RingSolution& bad = ring.empty() ? RingSolution{} : ring.back();
+    std::cerr << "kneering-cli: not converged: ring solve at theta = "
+              << format_number(rad_to_deg(s.theta[std::min<size_t>(ring.empty() ? 0 : ring.size() - 1, n - 1)]))
+              << " deg: " << bad.summary.BriefReport() << "; nothing written\n";
+    return kExitNotConverged;
+  }
+  return std::nullopt;
+}
+
+FrameState frame_state(const AnimatePlan& p, const std::vector<RingSolution>& ring, size_t i) {
+  const Samples& s = p.samples;
+  FrameState st;
+  st.ring = scene::SceneInput{p.design, shows_ring(p.view) ? ring[i] : RingSolution{}, p.knee, s.theta[i], ""};
+  if (shows_ring(p.view))
+    st.ring.status = (s.t.empty() ? std::string() : caption(s, i) + "   ") + ring[i].summary.BriefReport();
+  st.knee = {p.design.knee_geometry, p.models, s.theta[i], s.omega[i], caption(s, i)};
+  return st;
+}
+
+// {"frames": [{"frame": i, "labels": [...]}, ...]}: label_boxes_json per frame.
+void write_frame_boxes(const std::vector<std::vector<state::LabelBox>>& frames, const std::string& path) {
+  nlohmann::ordered_json doc = {{"frames", nlohmann::ordered_json::array()}};
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const auto labels = nlohmann::ordered_json::parse(state::label_boxes_json(frames[i]))["labels"];
+    doc["frames"].push_back({{"frame", i}, {"labels", labels}});
+  }
+  const std::string text = doc.dump(1) + "\n";
+  write_file_atomically(path, std::vector<unsigned char>(text.begin(), text.end()), "--label-boxes");
+}
+
+// Renders every frame and hands it to the encoder thread (FrameSink), which
+// writes it while the next one renders.
+int write_frames(const AnimateArgs& a, const AnimatePlan& p, const std::vector<RingSolution>& ring) {
+  const int n = static_cast<int>(p.samples.theta.size());
+  PendingOutput out(a.out, p.video);
+  out.open();
+  FrameRenderer frames(p.view, p.size, p.opt, p.camera, p.style);
+  const fs::path dir = out.temp();
+  std::unique_ptr<FrameSink> sink =
+      p.video ? FrameSink::video(out.temp().string(), static_cast<int>(std::lround(a.fps)))
+              : FrameSink::pngs([dir, name = p.name](int i) { return (dir / name(i)).string(); });
+  std::vector<std::vector<state::LabelBox>> boxes;
+  for (int i = 0; i < n; ++i) {
+    if (g_stop) {
+      sink.reset();
+      std::cerr << "kneering-cli animate: interrupted at frame " << i << "/" << n << "; nothing written\n";
+      return kExitInterrupted;
+    }
+    frames.render(frame_state(p, ring, i));
+    sink->push(frames.image(), i);
+    if (a.label_boxes) boxes.push_back(frames.label_boxes());
+    progress("frame", i + 1, n);
+  }
+  sink->finish();
+  if (a.label_boxes) write_frame_boxes(boxes, *a.label_boxes);
+  out.commit();
+  std::cerr << "kneering-cli animate: wrote " << n << " frames to " << a.out << "\n";
+  return kExitOk;
+}
+
+int run_animate(const AnimateArgs& a) {
+  const AnimatePlan p = plan_animate(a);
+  { const PendingOutput check(a.out, p.video); }  // --out is checked before the solve
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::vector<RingSolution> ring;
+  if (const auto code = solve_ring(a, p, ring)) return *code;
+  return write_frames(a, p, ring);
+}
+
+}  // namespace
+
+Command register_animate(CLI::App& app) {
+  auto args = std::make_shared<AnimateArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "animate", "Render one frame per sample of theta (sweep or recorded motion) to PNGs or an Ogg/Theora video");
+  auto* range = sub->add_option("--theta-deg", args->theta_deg,
+                                "sweep A:B:STEP, deg in [0, 150] (default: the cycle 0 -> 120 -> 0 by 2 deg)");
+  auto* motion =
+      sub->add_option("--motion", args->motion, "recorded motion: .mot/.sto (OpenSim) or .csv (t_s, theta_deg)");
+  range->excludes(motion);
+  sub->add_option("--coordinate", args->coordinate, "--motion: the column to read (default knee_angle*, theta_deg)")
+      ->needs(motion);
+  sub->add_option("--flexion-sign", args->flexion_sign, "--motion: +1 or -1, multiplies the column")
+      ->check(CLI::IsMember({-1, 1}))
+      ->needs(motion);
+  sub->add_option("--out-of-range", args->out_of_range, "--motion: samples outside [0, 150] deg: clamp | flag | error")
+      ->capture_default_str()
+      ->needs(motion);
+  sub->add_option("--out", args->out, "a directory for PNG frames (new or empty), or FILE.ogv")->required();
+  sub->add_option("--fps", args->fps, "frames per second of the video, [1, 120]")->capture_default_str();
+  sub->add_option("--view", args->view, "knee | ring | both")->capture_default_str();
+  sub->add_option("--size", args->size, "frame size WIDTHxHEIGHT, px [64, 8192]")->capture_default_str();
+  sub->add_option("--camera", args->camera, "ring view: iso | front | side | top")->capture_default_str();
+  sub->add_option("--color-by", args->color_by,
+                  "ring colour field: none | twist | bending | stress | shear | von-mises")
+      ->capture_default_str();
+  sub->add_option("--thickness-scale", args->thickness_scale, "draw the thickness h this many times larger [1, 100]")
+      ->capture_default_str();
+  sub->add_option("--knee-model", args->knee_model,
+                  "knee drawn in the ring scene: pin | 1 | 2 | 3 (default: pin for --knee pin, 3 for --knee bio)");
+  sub->add_option("--knee-models", args->knee_models,
+                  "knee view: one or two of pin, 1, 2, 3 (default pin,3; with --view both the drawn knee)");
+  sub->add_option("--name", args->name, "PNG file names, {frame} or {frame:0N} numbered from 0")->capture_default_str();
+  sub->add_option(
+      "--label-boxes", args->label_boxes,
+      "also write every text drawn, per frame: {\"frames\": [{\"frame\", \"labels\"}]} (docs/RENDERING.md)");
+  add_image_options(sub, args->image, false);
+  add_ring_options(sub, *&args->ring);
+  return {sub, [args] { return run_animate(*args); }};
+}
+
+}  // namespace kneering::cli

@@ -1,0 +1,120 @@
+// FrameRenderer (view_render.hpp): Scene and KneeView in one OSMesa window.
+#include "view_render.hpp"
+
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <optional>
+
+#include "kneering/common/errors.hpp"
+#include "kneering/scene/image_style.hpp"
+#include "osmesa_context.hpp"
+
+namespace kneering::cli {
+
+ViewKind view_from_string(const std::string& s, const std::string& flag) {
+  if (s == "knee") return ViewKind::Knee;
+  if (s == "ring") return ViewKind::Ring;
+  if (s == "both") return ViewKind::Both;
+  throw InvalidInput(flag + " '" + s + "' is not a view (allowed: knee, ring, both)");
+}
+
+struct FrameRenderer::Impl {
+  ViewKind view;
+  ImageStyle style;
+  scene::SceneOptions ring_options;
+  scene::CameraPreset camera;
+  double font_scale = 1;
+  OffscreenWindow win;
+  std::optional<scene::Scene> ring;
+  std::optional<scene::KneeView> knee;
+  bool camera_placed = false;
+  Impl(ViewKind v, ImageSize s, const ImageStyle& st)
+      : view(v), style(st), win(s.width * st.scale, s.height * st.scale) {}
+};
+
+FrameRenderer::FrameRenderer(ViewKind view, ImageSize size, scene::SceneOptions ring_options,
+                             scene::CameraPreset camera, const ImageStyle& style) {
+  impl_ = std::make_unique<Impl>(view, size, style);
+  Impl& im = *impl_;
+  im.camera = camera;
+  im.font_scale = font_scale_for(size) * style.scale;
+  im.ring_options = ring_options;
+  im.ring_options.font_scale *= im.font_scale;
+  // Side by side: the ring on the left, the knee on the right.
+  const double split = view == ViewKind::Both ? 0.5 : 1.0;
+  if (shows_ring(view)) {
+    im.ring.emplace();
+    im.ring->renderer()->SetViewport(0, 0, split, 1);
+    im.win.window()->AddRenderer(im.ring->renderer());
+  }
+  if (shows_knee(view)) {
+    im.knee.emplace();
+    im.knee->renderer()->SetViewport(1 - split, 0, 1, 1);
+    im.win.window()->AddRenderer(im.knee->renderer());
+  }
+  const bool clear = style.background == Background::Transparent;
+  for (vtkRenderer* r : {im.ring ? im.ring->renderer() : nullptr, im.knee ? im.knee->renderer() : nullptr})
+    if (r && clear) r->SetBackgroundAlpha(0.0);
+}
+
+FrameRenderer::~FrameRenderer() {
+  if (!impl_) return;
+  if (impl_->ring) impl_->win.window()->RemoveRenderer(impl_->ring->renderer());
+  if (impl_->knee) impl_->win.window()->RemoveRenderer(impl_->knee->renderer());
+}
+
+void FrameRenderer::render(const FrameState& state) {
+  Impl& im = *impl_;
+  if (im.ring) {
+    im.ring->update(state.ring, im.ring_options);
+    if (im.style.background == Background::Dark) im.ring->set_dark_background(true);
+    if (!im.camera_placed) {
+      // Once (at the first frame of an animation too): the frame stays put
+      // along an animation.
+      if (im.style.scale != 1) scene::scale_line_widths(im.ring->renderer(), im.style.scale);
+      im.ring->set_camera(im.camera);
+    }
+    im.camera_placed = true;
+  }
+  if (im.knee) {
+    scene::KneeViewOptions o;
+    o.font_scale = im.font_scale;
+    o.dark_background = im.style.background == Background::Dark;
+    im.knee->update(state.knee, o);
+  }
+  im.win.window()->Render();
+}
+
+std::vector<unsigned char> FrameRenderer::png() {
+  return impl_->win.render_png(0, impl_->style.background == Background::Transparent);
+}
+
+std::vector<state::LabelBox> FrameRenderer::label_boxes() const {
+  std::vector<state::LabelBox> out;
+  if (impl_->ring) out = impl_->ring->label_boxes();
+  if (impl_->knee)
+    for (const state::LabelBox& b : impl_->knee->label_boxes()) out.push_back(b);
+  return out;
+}
+
+vtkSmartPointer<vtkImageData> FrameRenderer::image() {
+  // A filter per frame: its output is the frame's own image (no deep copy).
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(impl_->win.window());
+  if (impl_->style.background == Background::Transparent)
+    grab->SetInputBufferTypeToRGBA();
+  else
+    grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  vtkSmartPointer<vtkImageData> out = grab->GetOutput();
+  return out;
+}
+
+vtkRenderWindow* FrameRenderer::window() { return impl_->win.window(); }
+
+}  // namespace kneering::cli
