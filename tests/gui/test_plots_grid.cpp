@@ -37,7 +37,9 @@ TEST_F(WindowTest, TheAllTabIsAReadableScrollableGrid) {
       if (tab == all) {
         EXPECT_GE(p.plot[2] - p.plot[0], 140) << "plot width";
       }
-      EXPECT_GE(p.plot[3] - p.plot[1], 110) << "plot height";
+      // 95: each figure now has a subtitle line saying what its line styles
+      // mean on that tab (issue 16), about 13 px of the 110 this asked before.
+      EXPECT_GE(p.plot[3] - p.plot[1], 95) << "plot height";
     }
     if (tab == all) {
       EXPECT_GE(plots->rows(), 2);

@@ -89,7 +89,7 @@ CachedFea from_json(const json& j, const fs::path& file) {
 fs::path store_fea(const RingDesign& design, const RingFeaResult& fea, const std::vector<RodCheck>& rod) {
   const fs::path dir = fea_cache_dir();
   fs::create_directories(dir);
-  const fs::path file = dir / (design_key(design) + "-" + to_string(fea.mesh) + ".json");
+  fs::path file = dir / (design_key(design) + "-" + to_string(fea.mesh) + ".json");
   const fs::path tmp = fs::path(file.string() + ".tmp");
   {
     std::ofstream f(tmp, std::ios::binary);

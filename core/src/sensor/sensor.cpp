@@ -45,6 +45,7 @@ bool check_monotonic(const std::vector<double>& theta, const std::vector<double>
 
 }  // namespace
 
+// NOLINTNEXTLINE(performance-unnecessary-value-param): the public constructor takes its inputs by value
 Sensor::Sensor(RingDesign design, LegBody body, ShootingOptions solver, Formulation formulation,
                SensorOptions options) {
   design.validate();

@@ -39,6 +39,7 @@ bool is_custom(const DesignState& s) { return s.material == "custom"; }
 
 std::vector<FieldChoice> named(const std::vector<std::string>& names) {
   std::vector<FieldChoice> c;
+  c.reserve(names.size());
   for (const auto& n : names) c.push_back({n, n == "custom" ? "custom…" : n});
   return c;
 }

@@ -198,6 +198,7 @@ VerdictData tolerance_verdict(const DesignState& s, const AssessOptions& options
       return v;
     }
   std::vector<const DesignAssessment*> all;
+  all.reserve(cases.size());
   for (const SignOffCase& c : cases) all.push_back(&c.assessment);
   VerdictData v = verdict_from(worst_assessment(all), s.review.theta_step_deg);
   const WorstCase w = worst_case(cases);

@@ -189,10 +189,21 @@ std::vector<state::LabelBox> widget_label_boxes(const QWidget* window) {
 namespace kneering::widgets {
 
 namespace {
-// TODO(labels): the 3D view's anchored labels come from ui/scene (branch
-// `labels`); map them from the view's pixels (origin bottom-left) to the
-// window's like the knee view's below and append them with layer Scene.
-void append_scene_label_boxes(const RingView&, const QWidget*, std::vector<state::LabelBox>&) {}
+// The 3D view's labels (ui/scene places them; render-window pixels, origin
+// top-left) in the window's logical pixels, layer Scene.
+void append_scene_label_boxes(const RingView& view, const QWidget* window, std::vector<state::LabelBox>& out) {
+  if (!view.has_input()) return;
+  const QPoint at = view.mapTo(window, QPoint(0, 0));
+  const double dpr = view.devicePixelRatioF();
+  for (state::LabelBox b : view.label_boxes()) {
+    b.x = at.x() + b.x / dpr;
+    b.y = at.y() + b.y / dpr;
+    b.w /= dpr;
+    b.h /= dpr;
+    b.layer = state::LabelLayer::Scene;
+    out.push_back(std::move(b));
+  }
+}
 
 void append_knee_label_boxes(KneeViewWidget& view, const QWidget* window, std::vector<state::LabelBox>& out) {
   if (!view.isVisible() || !view.has_input()) return;

@@ -28,6 +28,8 @@ class RingView : public VtkGlWidget {
   // Widget coordinates (logical pixels, origin top-left) of a point given in
   // the thigh frame in metres, under the current camera; for tests and overlays.
   QPointF project(const Eigen::Vector3d& world) const;
+  // The scene's labels as drawn at the last render (render-window pixels, origin top-left).
+  std::vector<state::LabelBox> label_boxes() const { return scene_.label_boxes(); }
 
  signals:
   void ring_picked(const kneering::scene::RingPick& pick);
