@@ -5,6 +5,7 @@
 #include <set>
 
 #include "kneering/body/population.hpp"
+#include "kneering/common/csv_cells.hpp"
 #include "kneering/common/errors.hpp"
 
 namespace kneering {
@@ -15,21 +16,8 @@ enum Column { kSubject, kHeight, kMass, kKneeScale, kMotion, kFlexionSign, kColu
 constexpr std::array<std::string_view, kColumns> kNames{"subject",    "height_m", "body_mass_kg",
                                                         "knee_scale", "motion",   "flexion_sign"};
 
-std::string_view trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
-  return b == std::string_view::npos ? std::string_view() : s.substr(b, e - b + 1);
-}
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> cells;
-  for (size_t start = 0;;) {
-    const size_t comma = line.find(',', start);
-    cells.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return cells;
-}
+std::string_view trim(std::string_view s) { return trim_cell(s); }
+std::vector<std::string_view> split(std::string_view line) { return split_csv_line(line); }
 
 std::string shown(std::string_view text) { return std::string(text.substr(0, 40)); }
 

@@ -4,27 +4,15 @@
 #include <charconv>
 #include <cmath>
 
+#include "kneering/common/csv_cells.hpp"
 #include "kneering/common/errors.hpp"
 
 namespace kneering {
 
 namespace {
 
-std::string_view trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
-  return b == std::string_view::npos ? std::string_view() : s.substr(b, e - b + 1);
-}
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> cells;
-  for (size_t start = 0;;) {
-    const size_t comma = line.find(',', start);
-    cells.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return cells;
-}
+std::string_view trim(std::string_view s) { return trim_cell(s); }
+std::vector<std::string_view> split(std::string_view line) { return split_csv_line(line); }
 
 // The whole cell as a finite number (locale-independent; a leading '+' allowed).
 double cell_number(std::string_view text, const std::string& where) {
