@@ -17,7 +17,8 @@ inline std::vector<std::string_view> split_csv_line(std::string_view line) {
   std::vector<std::string_view> cells;
   for (size_t start = 0;;) {
     const size_t comma = line.find(',', start);
-    cells.push_back(trim_cell(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    cells.push_back(
+        trim_cell(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
