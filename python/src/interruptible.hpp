@@ -4,19 +4,25 @@
 // notebook: interrupt the kernel) stops a long command within a second:
 // on KeyboardInterrupt it sets the commands' interrupt flag (cli_run.hpp),
 // waits for the worker to stop, and re-raises.
+//
+// The workers are kept (worker_pool.hpp): a thread made per call got a
+// fresh malloc arena each time, which glibc trims back to the OS after the
+// call, so every call paid its page faults again (2x the C++ time of a
+// ring sweep, docs/PYTHON.md).
 #include <pybind11/pybind11.h>
 
 #include <chrono>
 #include <future>
 
 #include "cli_run.hpp"
+#include "worker_pool.hpp"
 
 namespace kneering::python {
 
 template <class F>
 auto run_interruptible(F work) {
   namespace py = pybind11;
-  auto done = std::async(std::launch::async, std::move(work));
+  auto done = worker_pool().submit(std::move(work));
   bool interrupted = false;
   for (;;) {
     {
