@@ -16,6 +16,7 @@ set(CLI_LIGHT_SOURCES
   common/cli_common.cpp
   common/output_files.cpp
   common/draw_routing.cpp
+  common/unused_options.cpp
   compute/cmd_knee.cpp
   compute/cmd_dynamics.cpp
   compute/cmd_ring.cpp
@@ -46,6 +47,7 @@ set(CLI_DRAW_SOURCES
   draw/cmd_figures.cpp
   draw/headless_render.cpp
   draw/view_render.cpp
+  draw/view_options.cpp
   draw/cmd_animate.cpp
   draw/frame_sink.cpp
   draw/gait_draw.cpp

@@ -83,7 +83,7 @@ TEST(CliInputFiles, ZeroIsAValueNotNotGiven) {
   expect_bad_input("ring --theta-deg 30 --aspect 0", {"--aspect = 0", "[1, 100]"});
   expect_bad_input("ring --theta-deg 30 --b-mm 0", {"--b-mm = 0", "[0.001, 1000]"});
   expect_bad_input(
-      "ring --theta-deg 30 --material custom --youngs-gpa 0 --poisson 0.3 --density-kg-m3 0"
+      "assess --theta-deg 0:30:30 --material custom --youngs-gpa 0 --poisson 0.3 --density-kg-m3 0"
       " --yield-mpa 1 --ultimate-mpa 2 --endurance-mpa 1",
       {"--youngs-gpa = 0"});
   expect_bad_input("figures --threads 0 --out " + (dir() / "figs").string(), {"--threads = 0", "[1, 64]"});

@@ -145,8 +145,8 @@ TEST(CliKnee, GeometryReachesTheDynamics) {
 }
 
 TEST(CliKnee, BadInput) {
-  expect_bad_input("knee --r1-mm 0.5", {"--r1-mm", "0.5", "[1, 100] mm"});
-  expect_bad_input("knee --r2-mm 500", {"--r2-mm", "500", "[1, 100] mm"});
+  expect_bad_input("knee --model 1 --r1-mm 0.5", {"--r1-mm", "0.5", "[1, 100] mm"});
+  expect_bad_input("knee --model 1 --r2-mm 500", {"--r2-mm", "500", "[1, 100] mm"});
   expect_bad_input("knee --r-maj-mm 20 --r-min-mm 25", {"--r-min-mm", "25", "[1, 20] mm"});
   expect_bad_input("knee --x0-mm -1", {"--x0-mm", "-1", "[0, 100] mm"});
   expect_bad_input("knee --r-maj-mm nan", {"--r-maj-mm", "nan"});

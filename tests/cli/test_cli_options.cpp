@@ -75,4 +75,74 @@ TEST(CliOptions, OptionsAViewDoesNotDrawAreRefused) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The audit (docs/CLI.md "Options that would do nothing"): per command, each
+// combination that leaves a given option unused, refused with exit 2 and a
+// message naming the option and why; nothing written.
+TEST(CliOptions, OptionsACommandLeavesUnusedAreRefused) {
+  const fs::path dir = fresh("audit");
+  const std::string png = (dir / "x.png").string(), frames = (dir / "frames").string();
+  const std::string stl = (dir / "r.stl").string(), vtp = (dir / "r.vtp").string();
+  struct Row {
+    std::string args;
+    std::vector<std::string> named;
+  };
+  const std::vector<Row> rows = {
+      // knee: Model 1 is two circles, Models 2 and 3 an ellipse
+      {"knee --model 3 --r1-mm 20", {"--r1-mm", "Model 1"}},
+      {"knee --model 2 --r2-mm 30", {"--r2-mm", "Model 1"}},
+      {"knee --model 1 --r-maj-mm 30", {"--r-maj-mm", "--model 1"}},
+      {"knee --model 1 --r-min-mm 20", {"--r-min-mm", "--model 1"}},
+      // the ring uses r_maj of the bio knee alone (fits (7), (8)), and no strength
+      {"ring --theta-deg 30 --knee bio --x0-mm 20", {"--x0-mm", "--r-maj-mm"}},
+      {"ring --theta-deg 30 --knee bio --r1-mm 20", {"--r1-mm", "ring"}},
+      {"ring --theta-deg 30 --yield-mpa 900", {"--yield-mpa", "safety factor"}},
+      {"ring --theta-deg 30 --knee pin --r-maj-mm 30", {"--r-maj-mm", "--knee pin"}},
+      {"ring --theta-deg 30 --knee pin --offsets none", {"--offsets", "--knee pin"}},
+      {"ring --theta-deg 30 --knee pin --knee-scale 1.2", {"--knee-scale", "--knee pin"}},
+      {"ring --theta-deg 30 --knee pin --height-m 1.8", {"--height-m", "--knee pin"}},
+      {"dynamics --theta-deg 30 --knee pin --r-maj-mm 30", {"--r-maj-mm", "dynamics"}},
+      {"dynamics --theta-deg 30 --ring on --endurance-mpa 500", {"--endurance-mpa", "dynamics"}},
+      {"assess --theta-deg 0:30:10 --knee pin --offsets kinematic", {"--offsets", "--knee pin"}},
+      {"assess --theta-deg 0:30:10 --material custom --youngs-gpa 100 --poisson 0.3 --density-kg-m3 1000",
+       {"--yield-mpa", "custom", "assess"}},
+      {"explore --material steel --aspect 10 --h-mm 0.6 --knee pin --r-maj-mm 30 --out " + (dir / "e").string(),
+       {"--r-maj-mm", "explore"}},
+      {"gait --motion nonexistent.mot --r2-mm 30", {"--r2-mm", "gait"}},
+      {"sensor --xe-mm -3 --lowpass-hz 3", {"--lowpass-hz", "--xe-mm"}},
+      {"sensor --xe-mm -3 --shank-inertia-kgm2 0.1", {"--shank-inertia-kgm2", "time series"}},
+      {"sensor --xe-mm -3 --ultimate-mpa 1200", {"--ultimate-mpa", "sensor"}},
+      {"study fig3 --threads 2", {"--threads", "fig8"}},
+      {"study fig4a --formulation paper", {"--formulation", "fig4a"}},
+      {"study fig7 --theta-deg 0:60:1", {"--theta-deg", "fig7"}},
+      {"figures --only fig3 --threads 2 --out " + (dir / "f").string(), {"--threads", "fig8"}},
+      {"export --format stl --theta-deg 30 --out " + stl, {"--theta-deg", "stl"}},
+      {"export --format vtp --motion x.mot --out " + vtp, {"--motion", "pvd"}},
+      {"export --format stl --yield-mpa 900 --out " + stl, {"--yield-mpa", "export"}},
+      {"export --format stl --coordinate knee_angle_r --out " + stl, {"--coordinate", "--motion"}},
+      {"report --coordinate knee_angle_r --out " + (dir / "r.pdf").string(), {"--coordinate", "--motion"}},
+      {"fea --theta-deg 60 --knee pin --offsets none", {"--offsets", "fea"}},
+      {"render --yield-mpa 900 --out " + png, {"--yield-mpa", "render"}},
+      {"animate --view knee --camera top --theta-deg 0:10:5 --out " + frames, {"--camera", "--view knee"}},
+      {"animate --view knee --material delrin --theta-deg 0:10:5 --out " + frames, {"--material", "--view knee"}},
+      {"animate --view ring --knee-models 1,2 --theta-deg 0:10:5 --out " + frames, {"--knee-models", "--view ring"}},
+      {"animate --theta-deg 0:10:5 --fps 10 --out " + frames, {"--fps", ".ogv"}},
+  };
+  for (const Row& r : rows) expect_bad_input(r.args, r.named);
+  EXPECT_FALSE(fs::exists(dir)) << "a refused command wrote nothing";
+}
+
+// What the audit must not refuse: the combinations that use the option.
+TEST(CliOptions, OptionsThatAreUsedStayAccepted) {
+  for (const std::string args :
+       {"knee --model 1 --theta-deg 30 --r1-mm 20", "knee --model 3 --theta-deg 30 --r-maj-mm 30",
+        "ring --theta-deg 30 --knee bio --r-maj-mm 30 --height-m 1.8",
+        "ring --theta-deg 30 --material custom --youngs-gpa 100 --poisson 0.3 "
+        "--density-kg-m3 1000",
+        "dynamics --theta-deg 30 --knee pin --height-m 1.8", "assess --theta-deg 0:30:10 --yield-mpa 900",
+        "study fig8 --threads 2 --theta-deg 0:20:10"}) {
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 0) << args << ": " << r.err;
+  }
+}
+
 }  // namespace

@@ -134,4 +134,26 @@ TEST(CliShardOptions, ShardSlurmReadsTheArrayTask) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A population sharded: each slice keeps every design's worst subject, and the
+// merge equals the unsharded population run (governing_subject included).
+TEST(CliShardPopulation, MergedSlicesEqualTheUnshardedRun) {
+  const std::string grid = "--material steel,delrin --aspect 2,6 --h-mm 0.3,0.6 --theta-deg 0:120:30 --population " +
+                           std::string(KNEERING_SOURCE_DIR) + "/resources/populations/example.csv";
+  const fs::path whole = scratch("population-whole"), merged = scratch("population-merged");
+  ASSERT_EQ(run_cli("explore " + grid + " --jobs 2 --no-maps --out " + whole.string()).exit_code, 0);
+  std::string dirs;
+  for (int k = 0; k < 2; ++k) {
+    const fs::path d = scratch("population-slice" + std::to_string(k));
+    const auto r = run_cli("explore " + grid + " --jobs 1 --shard " + std::to_string(k) + "/2 --out " + d.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    dirs += d.string() + " ";
+  }
+  const auto r = run_cli("merge " + dirs + "--no-maps --out " + merged.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto m = read_designs(merged / "designs.csv"), w = read_designs(whole / "designs.csv");
+  EXPECT_EQ(m.first_line, w.first_line);
+  EXPECT_EQ(m.columns.back(), "governing_subject");
+  kneering::test::expect_same_designs(m, w, 1e-6);
+}
+
 }  // namespace

@@ -153,7 +153,7 @@ TEST(CliSignOff, ToleranceCornerEqualsItsDesignRunAlone) {
 
 TEST(CliSignOff, BadSubjectValuesExit2) {
   expect_bad_input("knee --height-m 3", {"--height-m", "3", "[0.5, 2.5]"});
-  expect_bad_input("ring --knee-scale 0.2", {"--knee-scale", "0.2", "[0.5, 2]"});
+  expect_bad_input("ring --knee bio --knee-scale 0.2", {"--knee-scale", "0.2", "[0.5, 2]"});
   expect_bad_input("dynamics --body-mass-kg 5", {"--body-mass-kg", "5", "[10, 300]"});
   expect_bad_input("assess --shank-mass-kg 0", {"--shank-mass-kg", "0", "[0.001, 100]"});
   expect_bad_input("sensor --xe-mm -2 --r0-mm 5000", {"--r0-mm", "5000", "[1, 2000]"});

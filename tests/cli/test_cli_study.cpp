@@ -11,7 +11,8 @@ using kneering::test::run_cli;
 
 TEST(CliStudy, EveryFigureGivesLongFormatCsv) {
   for (const char* fig : {"fig3", "fig4a", "fig4b", "fig7", "fig9"}) {
-    const auto r = run_cli(std::string("study ") + fig + " --theta-deg 0:120:20");
+    // fig7 is the ring at 45 deg: it has no theta axis (and refuses --theta-deg)
+    const auto r = run_cli(std::string("study ") + fig + (fig == std::string("fig7") ? "" : " --theta-deg 0:120:20"));
     ASSERT_EQ(r.exit_code, 0) << fig << ": " << r.err;
     std::istringstream in(r.out);
     std::string header;

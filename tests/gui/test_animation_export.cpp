@@ -6,6 +6,7 @@
 #include <QTemporaryDir>
 
 #include "kneering/widgets/animation_export.hpp"
+#include "kneering/widgets/view_area.hpp"
 #include "window_fixture.hpp"
 
 namespace kneering::test {
@@ -73,6 +74,27 @@ TEST_F(ExportTest, AFailureIsReportedAndLeavesNoOutput) {
   QDir(dir.path()).mkpath("full/sub");
   EXPECT_FALSE(window->start_animation_export(dir.filePath("full"), &error));
   EXPECT_TRUE(error.contains("full")) << error.toStdString();
+}
+
+// The CLI refuses options a view does not draw (docs/CLI.md "Options that would
+// do nothing"): the export of every tab, on either knee, passes only what it uses.
+TEST_F(ExportTest, EveryTabExportsWithOptionsTheCliAccepts) {
+  for (const char* knee : {"pin", "bio"})
+    for (auto mode : {widgets::ViewArea::Mode::Ring, widgets::ViewArea::Mode::Knee, widgets::ViewArea::Mode::Both}) {
+      state::DesignState s = window->state();
+      s.knee_model = std::string(knee) == "pin" ? KneeModel::Pin : KneeModel::RollingSliding;
+      window->set_state(s);
+      window->view_area()->set_mode(mode);
+      QTemporaryDir dir;
+      QString error;
+      const std::string what = std::string(knee) + " tab " + std::to_string(static_cast<int>(mode));
+      ASSERT_TRUE(
+          window->start_animation_export(dir.filePath("f"), &error, {"--theta-deg", "0:20:20", "--size", "160x100"}))
+          << what << ": " << error.toStdString();
+      QSignalSpy done(window->animation_export(), &widgets::AnimationExport::finished);
+      ASSERT_TRUE(done.wait(kSettleMs)) << what;
+      EXPECT_TRUE(done.at(0).at(0).toBool()) << what << ": " << done.at(0).at(1).toString().toStdString();
+    }
 }
 
 }  // namespace

@@ -39,8 +39,8 @@ TEST(DocumentExport, CommandLinesCarryTheDesignAndRun) {
   QTemporaryDir dir;
   const state::DesignState s = design();
   const QStringList stl = widgets::geometry_cli_args(s, dir.filePath("ring.stl"));
-  EXPECT_TRUE(stl.contains("--yield-mpa") && stl.contains("900"));
-  EXPECT_FALSE(stl.contains("--color-by"));  // a view option, not a ring option
+  EXPECT_FALSE(stl.contains("--yield-mpa"));  // export computes no safety factor (the CLI refuses strengths there)
+  EXPECT_FALSE(stl.contains("--color-by"));   // a view option, not a ring option
   EXPECT_TRUE(widgets::geometry_cli_args(s, dir.filePath("ring.obj")).isEmpty());
   const QStringList vtp = widgets::geometry_cli_args(s, dir.filePath("ring.vtp"));
   EXPECT_EQ(vtp.at(vtp.indexOf("--theta-deg") + 1), "40");

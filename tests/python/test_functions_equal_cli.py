@@ -90,8 +90,8 @@ def test_ring_full_precision_option_values():
 
 
 def test_study_equals_cli():
-    res = kneering.study(figure="fig7", theta_deg="0:60:20")
-    doc = cli_json("study", "fig7", "--theta-deg", "0:60:20")
+    res = kneering.study(figure="fig7")  # the ring at 45 deg: no theta axis
+    doc = cli_json("study", "fig7")
     points = [(p["title"], s["name"], x, y) for p in doc["panels"] for s in p["series"] for x, y in zip(s["x"], s["y"])]
     assert res.columns == ["panel", "series", "x", "y"]
     assert res.n_rows == len(points)

@@ -3,14 +3,14 @@
 // line on stderr that contains each fragment (the flag, the value, the range).
 #include <gtest/gtest.h>
 
-#include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "support/run_process.hpp"
 
 namespace kneering::test {
 
-inline void expect_bad_input(const std::string& args, std::initializer_list<std::string> fragments) {
+inline void expect_bad_input(const std::string& args, const std::vector<std::string>& fragments) {
   const ProcessResult r = run_cli(args);
   EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
   EXPECT_TRUE(r.out.empty()) << args << "\nstdout: " << r.out;

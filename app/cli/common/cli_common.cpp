@@ -121,6 +121,17 @@ std::vector<double> parse_range_deg(const std::string& text, const std::string& 
   return out;
 }
 
+CLI::Option* add_motion_options(CLI::App* app, std::optional<std::string>& motion,
+                                std::optional<std::string>& coordinate, std::optional<int>& flexion_sign,
+                                const std::string& motion_help) {
+  CLI::Option* m = app->add_option("--motion", motion, motion_help);
+  app->add_option("--coordinate", coordinate, "with --motion: the column to read (as gait)")->needs(m);
+  app->add_option("--flexion-sign", flexion_sign, "with --motion: 1 | -1 (as gait)")
+      ->check(CLI::IsMember({1, -1}))
+      ->needs(m);
+  return m;
+}
+
 void add_knee_geometry_options(CLI::App* app, KneeGeometryCliOptions& o) {
   const std::string g = "Knee geometry";
   app->add_option("--r1-mm", o.r1_mm, "Model 1 flexion circle radius r1, mm [1, 100]")->capture_default_str()->group(g);
@@ -284,10 +295,7 @@ RingDesign ring_design(const RingCliOptions& o) {
     require_in_range("--youngs-gpa", *o.youngs_gpa, 1e-6, 1e4, "GPa");
     require_in_range("--poisson", *o.poisson, -0.999, 0.499);
     require_in_range("--density-kg-m3", *o.density, 0, 1e5, "kg/m^3");
-    if (!o.yield_mpa || !o.ultimate_mpa || !o.endurance_mpa)
-      throw InvalidInput(
-          "--material custom needs --yield-mpa, --ultimate-mpa and --endurance-mpa (MPa, "
-          "0 < yield, endurance <= ultimate)");
+    // Its strengths are required by the commands that use them (refuse_unused_ring_options).
     d.material = Material{"custom", *o.youngs_gpa * 1e9, *o.poisson, *o.density};
   } else {
     if (o.youngs_gpa || o.poisson || o.density)

@@ -71,6 +71,12 @@ struct KneeGeometryCliOptions {
   double r_min_mm = 1e3 * KneeGeometry{}.b_e;
   double x0_mm = 1e3 * KneeGeometry{}.x0;
 };
+// --motion FILE (help as given) and, needing it, --coordinate and --flexion-sign
+// (as gait); returns the --motion option.
+CLI::Option* add_motion_options(CLI::App* app, std::optional<std::string>& motion,
+                                std::optional<std::string>& coordinate, std::optional<int>& flexion_sign,
+                                const std::string& motion_help);
+
 // Group "Knee geometry": --r1-mm, --r2-mm, --r-maj-mm, --r-min-mm, --x0-mm.
 void add_knee_geometry_options(CLI::App* app, KneeGeometryCliOptions& o);
 // base with the given sizes; throws InvalidInput naming the flag and its range.
@@ -92,7 +98,7 @@ struct RingCliOptions {
   std::string material = "steel";
   // --material custom only.
   std::optional<double> youngs_gpa, poisson, density;
-  // Strength overrides (any material; --material custom needs all three), MPa.
+  // Strength overrides (any material; --material custom needs all three where they are used), MPa.
   std::optional<double> yield_mpa, ultimate_mpa, endurance_mpa;
   std::optional<double> aspect;  // b/h (excludes b_mm); neither given: RingDesign's b
   std::optional<double> b_mm;

@@ -12,6 +12,7 @@
 #include "kneering/common/units.hpp"
 #include "kneering/fea/fea_cache.hpp"
 #include "sign_off_table.hpp"
+#include "unused_options.hpp"
 
 namespace kneering::cli {
 
@@ -146,7 +147,10 @@ Command register_assess(CLI::App& app) {
       ->group("Population (MODEL.md §9)");
   add_tolerance_options(sub, args->tolerances);
   args->app = sub;
-  return {sub, [args] { return run_assess(*args); }};
+  return {sub, [args, sub] {
+            refuse_unused_ring_options(*sub, args->ring, {.strength = true, .body = true}, "assess");
+            return run_assess(*args);
+          }};
 }
 
 }  // namespace kneering::cli

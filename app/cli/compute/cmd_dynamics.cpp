@@ -8,6 +8,7 @@
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
 #include "kneering/knee/knee_dynamics.hpp"
+#include "unused_options.hpp"
 
 namespace kneering::cli {
 
@@ -117,7 +118,10 @@ Command register_dynamics(CLI::App& app) {
   add_format_option(sub, o->format);
   add_ring_options(sub, o->ring_options);
   add_subject_options(sub, o->subject);
-  return {sub, [o] { return run_dynamics(*o); }};
+  return {sub, [o, sub] {
+            refuse_unused_ring_options(*sub, o->ring_options, {.body = true}, "dynamics");
+            return run_dynamics(*o);
+          }};
 }
 
 }  // namespace kneering::cli

@@ -13,6 +13,7 @@
 #include "kneering/fea/fea_cache.hpp"
 #include "kneering/fea/fea_run.hpp"
 #include "kneering/fea/fea_vtu.hpp"
+#include "unused_options.hpp"
 
 namespace kneering::cli {
 
@@ -135,7 +136,10 @@ Command register_fea(CLI::App& app) {
   sub->add_flag("--no-cache", args->no_cache, "do not store the result in the per-design cache");
   add_format_option(sub, args->format);
   add_ring_options(sub, args->ring);
-  return {sub, [args] { return run_fea(*args); }};
+  return {sub, [args, sub] {
+            refuse_unused_ring_options(*sub, args->ring, {}, "fea");
+            return run_fea(*args);
+          }};
 }
 
 }  // namespace kneering::cli

@@ -15,6 +15,7 @@
 #include "kneering/motion/gait_figures.hpp"
 #include "kneering/studies/study.hpp"
 #include "output_files.hpp"
+#include "unused_options.hpp"
 #if KNEERING_CLI_DRAW
 #include "gait_draw.hpp"
 #endif
@@ -197,7 +198,8 @@ Command register_gait(CLI::App& app) {
   a->ring.knee = "bio";  // the wearer's knee: Model 3 with the offsets (9)
   add_ring_options(sub, a->ring);
   add_subject_options(sub, a->subject);
-  return {sub, [a] {
+  return {sub, [a, sub] {
+            refuse_unused_ring_options(*sub, a->ring, {.strength = true, .body = true}, "gait");
 #if !KNEERING_CLI_DRAW
             if (a->out) delegate_to_draw_executable();
 #endif

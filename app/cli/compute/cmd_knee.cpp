@@ -6,6 +6,7 @@
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
 #include "kneering/knee/knee_kinematics.hpp"
+#include "unused_options.hpp"
 
 namespace kneering::cli {
 
@@ -75,7 +76,14 @@ Command register_knee(CLI::App& app) {
   add_knee_geometry_options(sub, o->geometry);
   add_subject_options(sub, o->subject, false);
   add_format_option(sub, o->format);
-  return {sub, [o] { return run_knee(*o); }};
+  return {sub, [o, sub] {
+            if (o->model == "1")
+              refuse_given(*sub, {"--r-maj-mm", "--r-min-mm"}, "is an ellipse axis of Models 2 and 3 (got --model 1)");
+            else
+              refuse_given(*sub, {"--r1-mm", "--r2-mm"},
+                           "is a circle of Model 1 (got --model " + o->model + "; Models 2 and 3 are ellipses)");
+            return run_knee(*o);
+          }};
 }
 
 }  // namespace kneering::cli

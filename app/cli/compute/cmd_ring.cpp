@@ -12,6 +12,7 @@
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
 #include "kneering/rod/section_stress.hpp"
+#include "unused_options.hpp"
 
 namespace kneering::cli {
 
@@ -150,7 +151,10 @@ Command register_ring(CLI::App& app) {
                   "also write the deformed centreline and frames of every theta to this CSV file");
   add_ring_options(sub, args->ring);
   add_subject_options(sub, args->subject, false);
-  return {sub, [args] { return run_ring(*args); }};
+  return {sub, [args, sub] {
+            refuse_unused_ring_options(*sub, args->ring, {}, "ring");
+            return run_ring(*args);
+          }};
 }
 
 }  // namespace kneering::cli

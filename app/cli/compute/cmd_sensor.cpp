@@ -13,6 +13,7 @@
 #include "kneering/sensor/sensor.hpp"
 #include "kneering/sensor/xe_csv.hpp"
 #include "kneering/studies/study.hpp"
+#include "unused_options.hpp"
 
 namespace kneering::cli {
 
@@ -204,8 +205,12 @@ Command register_sensor(CLI::App& app) {
   args->ring.knee = "bio";  // the paper's application: the ring on the bio-joint (Example 2)
   add_ring_options(sub, args->ring);
   add_subject_options(sub, args->subject);
-  return {sub, [args, xe, csv] {
+  return {sub, [args, xe, csv, sub] {
             if (!*xe && !*csv) throw InvalidInput("sensor needs --xe-mm V or --xe-csv FILE");
+            refuse_unused_ring_options(*sub, args->ring, {.body = true}, "sensor");
+            if (*xe)
+              refuse_given(*sub, {"--lowpass-hz", "--shank-inertia-kgm2"},
+                           "applies to a time series (--xe-csv with a t_s column), not to one --xe-mm reading");
             try {
               return run_sensor(*args, bool(*csv));
             } catch (const RingSolveFailed& e) {

@@ -8,6 +8,7 @@
 #include "cli_common.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/studies/study.hpp"
+#include "unused_options.hpp"
 
 namespace kneering::cli {
 
@@ -121,7 +122,12 @@ Command register_study(CLI::App& app) {
   sub->add_option("--formulation", args->formulation, "rod equations: paper | quaternion")
       ->check(CLI::IsMember({"paper", "quaternion"}))
       ->capture_default_str();
-  return {sub, [args] {
+  return {sub, [args, sub] {
+            const std::string& f = args->figure;
+            if (f != "fig8") refuse_given(*sub, {"--threads"}, "applies to fig8 only (got " + f + ")");
+            if (f == "fig3" || f == "fig4a" || f == "fig4b")
+              refuse_given(*sub, {"--formulation"}, "applies to the ring's figures fig7 to fig10 (got " + f + ")");
+            if (f == "fig7") refuse_given(*sub, {"--theta-deg"}, "does not apply to fig7, the ring at theta = 45 deg");
             try {
               return run_study(*args);
             } catch (const RingSolveFailed& e) {

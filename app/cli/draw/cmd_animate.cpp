@@ -27,6 +27,8 @@
 #include "kneering/motion/motion_file.hpp"
 #include "output_directory.hpp"
 #include "output_files.hpp"
+#include "unused_options.hpp"
+#include "view_options.hpp"
 #include "view_render.hpp"
 
 namespace kneering::cli {
@@ -367,7 +369,12 @@ Command register_animate(CLI::App& app) {
       "also write every text drawn, per frame: {\"frames\": [{\"frame\", \"labels\"}]} (docs/RENDERING.md)");
   add_image_options(sub, args->image, false);
   add_ring_options(sub, *&args->ring);
-  return {sub, [args] { return run_animate(*args); }};
+  return {sub, [args, sub] {
+            refuse_unused_ring_options(*sub, args->ring, {.knee_drawing = true}, "animate");
+            refuse_unused_view_options(*sub, view_from_string(args->view, "--view"));
+            if (!is_video(args->out)) refuse_given(*sub, {"--fps"}, "applies to --out FILE.ogv, not to PNG frames");
+            return run_animate(*args);
+          }};
 }
 
 }  // namespace kneering::cli

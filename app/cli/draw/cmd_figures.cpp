@@ -73,6 +73,8 @@ int run_figures(const FiguresArgs& a) {
   const ImageStyle style = image_style(a.image, size);
   if (a.threads) require_in_range("--threads", *a.threads, 1, 64);
   const std::vector<std::string> ids = selected(a);
+  if (a.threads && std::find(ids.begin(), ids.end(), "fig8") == ids.end())
+    throw InvalidInput("--threads applies to fig8's sweeps, which --only does not include");
   std::error_code ec;
   fs::create_directories(a.out, ec);
   if (a.out.empty() || !fs::is_directory(a.out, ec))

@@ -9,6 +9,8 @@
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
 #include "osmesa_context.hpp"
+#include "unused_options.hpp"
+#include "view_options.hpp"
 #include "view_render.hpp"
 
 namespace kneering::cli {
@@ -29,32 +31,6 @@ struct RenderArgs {
   std::optional<std::string> knee_models;  // --knee-models; not given: pin,3 (knee), the drawn knee (both)
   std::optional<std::string> label_boxes;  // --label-boxes FILE.json
   const CLI::App* app = nullptr;           // which options were given
-};
-
-// Options a view does not use are refused, not ignored (docs/CLI.md#render).
-void refuse_unused_options(const RenderArgs& a, ViewKind view) {
-  auto given = [&](const char* name) { return a.app && a.app->count(name) > 0; };
-  if (view == ViewKind::Knee) {
-    for (const char* name : {"--camera", "--color-by", "--thickness-scale"})
-      if (given(name))
-        throw InvalidInput(std::string(name) +
-                           " is for the ring's 3D scene, which --view knee does not draw "
-                           "(use --view ring or --view both)");
-    if (a.app)  // the ring's design and solver (but --knee, which sets the drawn knee's default)
-      for (const CLI::Option* o : a.app->get_options())
-        if (o->get_group() == "Ring, knee and solver" && o->count() > 0 && !o->get_lnames().empty() &&
-            o->get_lnames().front() != "knee")
-          throw InvalidInput("--" + o->get_lnames().front() +
-                             " is an option of the ring, which --view knee does "
-                             "not draw or solve (use --view ring or --view both)");
-    if (a.knee_model && a.knee_models)
-      throw InvalidInput("--knee-model " + *a.knee_model + " and --knee-models " + *a.knee_models +
-                         ": --view knee draws the models of --knee-models; give only that one");
-  }
-  if (view == ViewKind::Ring && a.knee_models)
-    throw InvalidInput(
-        "--knee-models is for the knee view, which --view ring does not draw "
-        "(use --view knee or --view both; the 3D scene's knee is --knee-model)");
 };
 
 // The PNG, then (if asked) every text drawn as JSON (docs/RENDERING.md "Label boxes").
@@ -86,7 +62,7 @@ int run_render(const RenderArgs& a) {
   const RingDesign design = ring_design(a.ring);
   const KneeModel knee = with_flag("--knee-model", [&] { return drawn_knee(a, design); });
   const ViewKind view = view_from_string(a.view, "--view");
-  refuse_unused_options(a, view);
+  if (a.app) refuse_unused_view_options(*a.app, view);
   scene::KneeViewInput knee_in;
   knee_in.geometry = design.knee_geometry;
   knee_in.theta = deg_to_rad(a.theta_deg);
@@ -151,7 +127,10 @@ Command register_render(CLI::App& app) {
   sub->add_option("--label-boxes", args->label_boxes,
                   "also write every text drawn, as JSON boxes in pixels of the image (docs/RENDERING.md)");
   args->app = sub;
-  return {sub, [args] { return run_render(*args); }};
+  return {sub, [args, sub] {
+            refuse_unused_ring_options(*sub, args->ring, {.knee_drawing = true}, "render");
+            return run_render(*args);
+          }};
 }
 
 }  // namespace kneering::cli

@@ -19,11 +19,13 @@
 #include "explore_table.hpp"
 #include "interrupt.hpp"
 #include "kneering/common/errors.hpp"
+#include "kneering/common/text_file.hpp"
 #include "kneering/common/units.hpp"
 #include "kneering/design/design_space_population.hpp"
 #include "output_directory.hpp"
 #include "output_files.hpp"
 #include "sign_off_table.hpp"
+#include "unused_options.hpp"
 #if KNEERING_CLI_DRAW
 #include "headless_render.hpp"
 #endif
@@ -68,6 +70,8 @@ std::string grid_fingerprint(const ExploreArgs& a) {
       skip = skip || line.rfind(name, 0) == 0;
     if (!skip) kept += line + "\n";
   }
+  // The subjects, not the file's path: slices on other machines may read copies of it.
+  if (a.population) kept += "population-content=" + fingerprint(read_text_file(*a.population, "--population")) + "\n";
   return fingerprint(kept);
 }
 
@@ -173,8 +177,6 @@ std::vector<Subject> explore_subjects(const ExploreArgs& a, ExploreOptions& o) {
     o.assess.body = subject_body(o.assess.body, who);
     return subjects;
   }
-  if (a.shard || a.slurm)
-    throw InvalidInput("--population cannot be sharded yet (--shard, --slurm): run it on one machine");
   for (const CLI::Option* opt : a.app->get_options())
     if (opt->get_group().rfind("Subject", 0) == 0 && opt->count() > 0)
       throw InvalidInput(opt->get_name() + " describes one wearer; with --population give the subjects in the file");
@@ -257,7 +259,7 @@ OutputFiles explore_files(const ExploreArgs& a, const ExploreRun& run, const Exp
   if (a.shard) {
     const SliceHeader h{KNEERING_VERSION, grid_fingerprint(a),    o.slice,
                         r.grid_size,      o.assess.safety_target, current_design(a)};
-    return {{csv_path, bytes(slice_csv(r, h))}};
+    return {{csv_path, bytes(slice_csv(r, h, a.population ? &run.governing : nullptr))}};
   }
   OutputFiles files{{csv_path, bytes(a.population ? population_csv(run) : designs_csv(r))}};
 #if KNEERING_CLI_DRAW
@@ -351,7 +353,10 @@ Command register_explore(CLI::App& app) {
   sub->add_option_function<double>(
          "--current-h-mm", [args](double v) { args->current_h_mm = v; }, "h of the design to mark on the maps, mm")
       ->group(g);
-  return {sub, [args] { return run_explore(*args); }};
+  return {sub, [args, sub] {
+            refuse_unused_ring_options(*sub, args->ring, {.strength = true, .body = true}, "explore");
+            return run_explore(*args);
+          }};
 }
 
 }  // namespace kneering::cli

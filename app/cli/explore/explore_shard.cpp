@@ -111,10 +111,14 @@ SliceHeader parse_slice_header(const std::string& line, const std::string& path)
   return h;
 }
 
-std::string slice_csv(const ExploreResult& r, const SliceHeader& h) {
+std::string slice_csv(const ExploreResult& r, const SliceHeader& h, const std::vector<std::string>* governing) {
   Table t = designs_table(r);
+  if (governing) t.columns.push_back("governing_subject");
   t.columns.insert(t.columns.begin(), "grid_index");
-  for (size_t i = 0; i < t.rows.size(); ++i) t.rows[i].insert(t.rows[i].begin(), r.grid_index.at(i));
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    if (governing) t.rows[i].push_back(governing->at(i));
+    t.rows[i].insert(t.rows[i].begin(), r.grid_index.at(i));
+  }
   std::ostringstream out;
   out << slice_header_line(h) << "\n";
   write_table(t, Format::Csv, out);

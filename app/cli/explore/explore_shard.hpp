@@ -35,8 +35,10 @@ ExploreSlice parse_shard(const std::string& text);
 std::string fingerprint(const std::string& text);
 
 // The slice's designs.csv: the header line, then the columns of an unsharded
-// run's designs.csv after a first column grid_index.
-std::string slice_csv(const ExploreResult& r, const SliceHeader& h);
+// run's designs.csv after a first column grid_index (with a population's
+// governing subjects, its last column governing_subject, as unsharded).
+std::string slice_csv(const ExploreResult& r, const SliceHeader& h,
+                      const std::vector<std::string>* governing = nullptr);
 
 // The slices read back and merged in grid order, the Pareto front marked
 // over all: what an unsharded run writes.

@@ -21,6 +21,7 @@
 #include "kneering/studies/study.hpp"
 #include "output_files.hpp"
 #include "ring_surface.hpp"
+#include "unused_options.hpp"
 
 namespace kneering::cli {
 
@@ -179,12 +180,19 @@ Command register_export(CLI::App& app) {
       ->required();
   sub->add_option("--theta-deg", a->theta, "vtp: one angle; pvd: a range A:B:STEP, deg [0, 150]")
       ->capture_default_str();
-  sub->add_option("--motion", a->motion, "pvd: one step per sample of this motion (.mot/.sto/.csv), time in s");
-  sub->add_option("--coordinate", a->coordinate, "with --motion: the column to read (as gait)");
-  sub->add_option("--flexion-sign", a->flexion_sign, "with --motion: 1 | -1 (as gait)")->check(CLI::IsMember({1, -1}));
+  add_motion_options(sub, a->motion, a->coordinate, a->flexion_sign,
+                     "pvd: one step per sample of this motion (.mot/.sto/.csv), time in s");
   sub->add_option("--out", a->out, "output file (.stl, .vtp, or .pvd with its folder of .vtp beside it)")->required();
   add_ring_options(sub, a->ring);
-  return {sub, [a] { return run_export(*a); }};
+  return {sub, [a, sub] {
+            refuse_unused_ring_options(*sub, a->ring, {}, "export");
+            if (a->format == "stl")
+              refuse_given(*sub, {"--theta-deg", "--motion"}, "does not apply to --format stl, the undeformed ring");
+            if (a->format == "vtp")
+              refuse_given(*sub, {"--motion"}, "is a time series: --format pvd (vtp is one angle, --theta-deg)");
+            if (a->motion) refuse_given(*sub, {"--theta-deg"}, "and --motion: give one (pvd steps)");
+            return run_export(*a);
+          }};
 }
 
 }  // namespace kneering::cli

@@ -204,9 +204,8 @@ Command register_report(CLI::App& app) {
   sub->add_option("--out", a->out, "output PDF file (written whole or not at all)")->required();
   sub->add_option("--keep-figures", a->keep_figures,
                   "also write the figures' PNGs (the same renders), scene.png, knee.png and layout.json here");
-  sub->add_option("--motion", a->motion, "section 5 also over this recorded motion (.mot/.sto/.csv, as gait)");
-  sub->add_option("--coordinate", a->coordinate, "with --motion: the column to read (as gait)");
-  sub->add_option("--flexion-sign", a->flexion_sign, "with --motion: 1 | -1 (as gait)")->check(CLI::IsMember({1, -1}));
+  add_motion_options(sub, a->motion, a->coordinate, a->flexion_sign,
+                     "section 5 also over this recorded motion (.mot/.sto/.csv, as gait)");
   sub->allow_extras();
   return {sub, [a, sub] { return run_report(*a, sub->remaining()); }};
 }

@@ -29,24 +29,33 @@ QString find_kneering_cli() {
   return "kneering-cli";
 }
 
-QStringList design_cli_options(const state::DesignState& s) {
+QStringList ring_cli_options(const state::DesignState& s) {
   auto str = [](std::string_view v) { return QString::fromUtf8(v.data(), static_cast<int>(v.size())); };
   QStringList a{"--material", QString::fromStdString(s.material)};
   if (s.material == "custom")
     a << "--youngs-gpa" << num(s.custom.E_gpa) << "--poisson" << num(s.custom.nu) << "--density-kg-m3"
       << num(s.custom.density);
   a << "--aspect" << num(s.aspect) << "--h-mm" << num(s.h_mm) << "--radius-mm" << num(s.R_mm);
-  a << "--knee" << (s.ring_joint() == KneeJoint::Bio ? "bio" : "pin") << "--knee-model" << str(to_string(s.knee_model));
-  a << "--offsets" << str(to_string(s.offsets)) << "--torsion" << str(to_string(s.torsion));
+  const bool bio = s.ring_joint() == KneeJoint::Bio;
+  a << "--knee" << (bio ? "bio" : "pin");
+  if (bio) a << "--offsets" << str(to_string(s.offsets));  // the pin knee has none (the CLI refuses them)
+  a << "--torsion" << str(to_string(s.torsion));
   if (s.self_weight) a << "--self-weight";
   a << "--formulation" << str(to_string(s.solver.formulation)) << "--nodes" << QString::number(s.solver.nodes)
     << "--steps" << QString::number(s.solver.steps_per_segment) << "--tolerance" << num(s.solver.tolerance)
     << "--max-iterations" << QString::number(s.solver.max_iterations) << "--jacobian"
     << (s.solver.jacobian == JacobianKind::FiniteDifference ? "fd" : "variational");
-  a << "--color-by" << QString::fromStdString(s.view.color) << "--camera" << QString::fromStdString(s.view.camera)
-    << "--thickness-scale" << num(s.view.thickness_scale);
   return a;
 }
+
+QStringList view_cli_options(const state::DesignState& s) {
+  auto str = [](std::string_view v) { return QString::fromUtf8(v.data(), static_cast<int>(v.size())); };
+  return QStringList{
+      "--knee-model", str(to_string(s.knee_model)),          "--color-by",        QString::fromStdString(s.view.color),
+      "--camera",     QString::fromStdString(s.view.camera), "--thickness-scale", num(s.view.thickness_scale)};
+}
+
+QStringList design_cli_options(const state::DesignState& s) { return ring_cli_options(s) << view_cli_options(s); }
 
 AnimationExport::AnimationExport(QObject* parent)
     : QObject(parent), process_(new QProcess(this)), kill_timer_(new QTimer(this)) {

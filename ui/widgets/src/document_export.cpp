@@ -48,16 +48,7 @@ void run_cli(QWidget* parent, const QString& title, const QStringList& args, con
 }  // namespace
 
 QStringList review_cli_options(const state::DesignState& s) {
-  QStringList a;
-  const QStringList all = design_cli_options(s);
-  // Only the ring's options: the view's (--knee-model, --color-by, --camera, --thickness-scale) are not assess's.
-  for (int i = 0; i < all.size(); ++i) {
-    if (all[i] == "--knee-model" || all[i] == "--color-by" || all[i] == "--camera" || all[i] == "--thickness-scale") {
-      ++i;
-      continue;
-    }
-    a << all[i];
-  }
+  QStringList a = ring_cli_options(s);
   if (s.material == "custom") {
     a << "--yield-mpa" << num(s.custom.yield_mpa) << "--ultimate-mpa" << num(s.custom.ultimate_mpa) << "--endurance-mpa"
       << num(s.custom.endurance_mpa);
@@ -81,7 +72,7 @@ QStringList geometry_cli_args(const state::DesignState& s, const QString& out) {
   const QString ext = QFileInfo(out).suffix().toLower();
   if (ext != "stl" && ext != "vtp" && ext != "pvd") return {};
   QStringList a{"export", "--format", ext};
-  a << review_cli_options(s);
+  a << ring_cli_options(s);  // no strengths: export computes no safety factor
   if (ext == "vtp") a << "--theta-deg" << num(s.theta_deg);
   if (ext == "pvd")
     a << "--theta-deg" << range(s.review.theta_min_deg, s.review.theta_max_deg, s.review.theta_step_deg);

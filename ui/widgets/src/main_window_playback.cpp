@@ -287,21 +287,28 @@ void MainWindow::apply_presentation() {
 
 bool MainWindow::start_animation_export(const QString& path, QString* error, const QStringList& extra) {
   if (!export_) export_ = new AnimationExport(this);
-  QStringList args{"animate"};
-  args << design_cli_options(state_);
-  QStringList models;
-  for (KneeModel m : KneeViewWidget::models_for(state_.knee_model)) {
-    const std::string_view name = to_string(m);
-    models << QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
-  }
-  args << "--knee-models" << models.join(",");  // the panels of the knee tab
+  // Only what the view draws: the CLI refuses options a view leaves unused.
   static const char* views[] = {"ring", "knee", "both"};
-  args << "--view" << views[static_cast<int>(area_->mode())];
+  const ViewArea::Mode mode = area_->mode();
+  QStringList args{"animate", "--view", views[static_cast<int>(mode)]};
+  if (mode == ViewArea::Mode::Knee)
+    args << "--knee" << (state_.ring_joint() == KneeJoint::Bio ? "bio" : "pin");
+  else
+    args << design_cli_options(state_);
+  if (mode != ViewArea::Mode::Ring) {
+    QStringList models;
+    for (KneeModel m : KneeViewWidget::models_for(state_.knee_model)) {
+      const std::string_view name = to_string(m);
+      models << QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+    }
+    args << "--knee-models" << models.join(",");  // the panels of the knee tab
+  }
   const Track& tr = playback_->track();
   if (tr.is_motion) {
+    args << "--motion" << motion_path_;
     // One frame per sample at the recording's rate: the video plays in real time.
-    const double fps = std::clamp(std::round(1.0 / tr.dt()), 1.0, 120.0);
-    args << "--motion" << motion_path_ << "--fps" << QString::number(fps);
+    if (QFileInfo(path).suffix().compare("ogv", Qt::CaseInsensitive) == 0)
+      args << "--fps" << QString::number(std::clamp(std::round(1.0 / tr.dt()), 1.0, 120.0));
   }
   return export_->start(find_kneering_cli(), args + extra, path, error);
 }

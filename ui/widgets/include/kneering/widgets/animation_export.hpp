@@ -18,8 +18,12 @@ namespace kneering::widgets {
 // tree), else kneering-cli beside it, else kneering-cli on PATH (as --headless).
 QString find_kneering_cli();
 
-// The CLI options of the design and view of s (docs/CLI.md: ring, knee,
-// solver and render options), without --out.
+// The CLI options of the ring of s (material, section, knee, offsets of the
+// bio knee, torsion, solver), never one the CLI would refuse as unused.
+QStringList ring_cli_options(const state::DesignState& s);
+// The 3D scene's: --knee-model, --color-by, --camera, --thickness-scale.
+QStringList view_cli_options(const state::DesignState& s);
+// Both (render and animate of the ring), without --out.
 QStringList design_cli_options(const state::DesignState& s);
 
 // How an export ended (finished's message says the path or why).
