@@ -12,6 +12,7 @@
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
 #include "kneering/rod/section_stress.hpp"
+#include "output_files.hpp"
 #include "unused_options.hpp"
 
 namespace kneering::cli {
@@ -95,29 +96,9 @@ std::string shape_csv(const std::vector<double>& deg, const std::vector<RingSolu
   return out.str();
 }
 
-// Writes FILE.tmp and renames it to FILE, so a failure leaves no partial FILE.
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw InvalidInput("--shape-out '" + path + "': cannot write '" + tmp + "'");
-    f << text;
-    f.close();
-    if (!f) {
-      std::filesystem::remove(tmp);
-      throw std::runtime_error("--shape-out '" + path + "': writing '" + tmp + "' failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error("--shape-out: cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
-  }
-}
-
 int run_ring(const RingArgs& a) {
   const std::vector<double> deg = parse_range_deg(a.theta, "--theta-deg");
+  if (a.shape_out) check_writable(*a.shape_out, "--shape-out");  // before the solve
   RingDesign design = ring_design(a.ring);
   design.knee_geometry = subject_knee(design.knee_geometry, subject(a.subject));
   const RingModel model(design, shooting_options(a.ring), formulation(a.ring));
@@ -134,7 +115,10 @@ int run_ring(const RingArgs& a) {
   }
   std::ostringstream out;
   write_table(ring_table(deg, sols, design, a.ring), a.format, out);
-  if (a.shape_out) write_atomically(*a.shape_out, shape_csv(deg, sols));
+  if (a.shape_out) {
+    const std::string text = shape_csv(deg, sols);
+    write_file_atomically(*a.shape_out, {text.begin(), text.end()}, "--shape-out");
+  }
   std::cout << out.str();
   return kExitOk;
 }
