@@ -121,6 +121,16 @@ std::vector<double> parse_range_deg(const std::string& text, const std::string& 
   return out;
 }
 
+void add_ring_design_summary(Table& t, const RingDesign& d) {
+  t.summary["material"] = d.material.name;
+  t.summary["E_GPa"] = d.material.E * 1e-9;
+  t.summary["nu"] = d.material.nu;
+  t.summary["b_mm"] = m_to_mm(d.b);
+  t.summary["h_mm"] = m_to_mm(d.h);
+  t.summary["R_mm"] = m_to_mm(d.R);
+  t.summary["knee"] = std::string(to_string(d.knee));
+}
+
 CLI::Option* add_motion_options(CLI::App* app, std::optional<std::string>& motion,
                                 std::optional<std::string>& coordinate, std::optional<int>& flexion_sign,
                                 const std::string& motion_help) {

@@ -41,6 +41,8 @@ struct Table {
 // CSV: header, rows (%.10g), then "# key=value" per summary entry.
 // JSON: {"columns": [...], "rows": [{col: value, ...}, ...], "summary": {...}}.
 void write_table(const Table& table, Format format, std::ostream& out);
+// The design in t's summary: material, E_GPa, nu, b_mm, h_mm, R_mm, knee.
+void add_ring_design_summary(Table& t, const RingDesign& d);
 
 // parse(), with an InvalidInput it throws prefixed by the flag it came from.
 template <class F>

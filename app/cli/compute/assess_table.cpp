@@ -83,13 +83,7 @@ Table assessment_table(const DesignAssessment& a) {
                       r.yield_safety_factor, 100 * r.strain_max, r.d_f_n, r.d_f_theta, r.d_tau_a});
   t.summary = assessment_summary(a);
   const RingDesign& d = a.design;
-  t.summary["material"] = d.material.name;
-  t.summary["E_GPa"] = d.material.E * 1e-9;
-  t.summary["nu"] = d.material.nu;
-  t.summary["b_mm"] = m_to_mm(d.b);
-  t.summary["h_mm"] = m_to_mm(d.h);
-  t.summary["R_mm"] = m_to_mm(d.R);
-  t.summary["knee"] = std::string(to_string(d.knee));
+  add_ring_design_summary(t, d);
   return t;
 }
 

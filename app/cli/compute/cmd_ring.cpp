@@ -59,13 +59,7 @@ Table ring_table(const std::vector<double>& deg, const std::vector<RingSolution>
     iterations += s.summary.iterations;
     wall += s.summary.wall_time_s;
   }
-  t.summary["material"] = d.material.name;
-  t.summary["E_GPa"] = d.material.E * 1e-9;
-  t.summary["nu"] = d.material.nu;
-  t.summary["b_mm"] = m_to_mm(d.b);
-  t.summary["h_mm"] = m_to_mm(d.h);
-  t.summary["R_mm"] = m_to_mm(d.R);
-  t.summary["knee"] = std::string(to_string(d.knee));
+  add_ring_design_summary(t, d);
   t.summary["offsets"] = std::string(to_string(d.offsets));
   t.summary["torsion"] = std::string(to_string(d.torsion));
   t.summary["formulation"] = o.formulation;

@@ -166,11 +166,7 @@ int run_sensor(const SensorArgs& a, bool from_csv) {
 
 void add_design_summary(Table& t, const Sensor& sensor, const SensorOptions& cal) {
   const RingDesign& d = sensor.design();
-  t.summary["knee"] = std::string(to_string(d.knee));
-  t.summary["material"] = d.material.name;
-  t.summary["b_mm"] = m_to_mm(d.b);
-  t.summary["h_mm"] = m_to_mm(d.h);
-  t.summary["R_mm"] = m_to_mm(d.R);
+  add_ring_design_summary(t, d);
   t.summary["calibration_theta_deg"] =
       format_number(cal.theta_min_deg) + ":" + format_number(cal.theta_max_deg) + ":" + format_number(cal.step_deg);
   t.summary["xe_min_mm"] = m_to_mm(sensor.xe_min());
