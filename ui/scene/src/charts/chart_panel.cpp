@@ -14,6 +14,7 @@
 #include <vtkTextProperty.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -91,73 +92,87 @@ bool PanelChart::Paint(vtkContext2D* painter) {
   // titles and the outside legend inside the cell instead.
   SetLayoutStrategy(vtkChart::FILL_RECT);
   const double w = this->Point2[0] - this->Point1[0], h = this->Point2[1] - this->Point1[1];
-  if (equal_ && w > 10 && h > 10) {
-    double x0 = bounds_[0], x1 = bounds_[1], y0 = bounds_[2], y1 = bounds_[3];
-    const double s = std::max((x1 - x0) / w, (y1 - y0) / h);  // data units per pixel
-    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
-    x0 = cx - 0.5 * s * w, x1 = cx + 0.5 * s * w;
-    y0 = cy - 0.5 * s * h, y1 = cy + 0.5 * s * h;
-    GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
-    GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
-    GetAxis(vtkAxis::BOTTOM)->SetRange(x0, x1);
-    GetAxis(vtkAxis::LEFT)->SetRange(y0, y1);
-  }
-  if (exact_x_ && w > 10) {
-    // Round steps; prefer ones that divide the range so both ends are labelled.
-    const double span = x_range_[1] - x_range_[0];
-    double plot_w = std::max(10.0, static_cast<double>(this->Point2[0] - this->Point1[0]));
-    if (x_group) {
-      // Shared: from the narrowest cell of the group (known before the first
-      // paint, so the step does not wait for the other panels' layout).
-      (*x_group)[this] = GetSize().GetWidth();
-      double cell = GetSize().GetWidth();
-      for (const auto& [chart, width] : *x_group) cell = std::min(cell, width);
-      plot_w = std::max(10.0, 0.75 * cell);
-    }
-    const double steps[] = {1, 2, 5, 10, 15, 20, 30, 40, 60, 90, 120, 180, 360};
-    double step = 0;
-    for (bool dividing : {true, false}) {
-      for (double st : steps) {
-        const double n = span / st;
-        if (dividing && std::abs(n - std::round(n)) > 1e-9) continue;
-        if (plot_w / n >= tick_min_px_) {
-          step = st;
-          break;
-        }
-      }
-      if (step > 0) break;
-    }
-    if (step == 0) step = span;  // both ends only
-    vtkAxis* ax = GetAxis(vtkAxis::BOTTOM);
-    if (step != tick_step_) {
-      auto ticks = vtkSmartPointer<vtkDoubleArray>::New();
-      const double first = std::ceil(x_range_[0] / step - 1e-9) * step;
-      for (double t = first; t <= x_range_[1] + 1e-9 * span; t += step)
-        ticks->InsertNextValue(std::abs(t) < 1e-9 * span ? 0.0 : t);  // no "-0"
-      ax->SetCustomTickPositions(ticks);
-      tick_step_ = step;
-    }
-    ax->SetBehavior(vtkAxis::FIXED);
-    ax->SetRange(x_range_[0], x_range_[1]);
-  }
-  if (nice_y_) {
-    // From the cell (known at the first paint; the plot's own height waits
-    // for the legend's place, which took a render more to settle).
-    const double plot_h = std::max(10.0, 0.7 * GetSize().GetHeight());
-    const int intervals = std::clamp(static_cast<int>(plot_h / y_tick_min_px_), 2, 10);  // 10: a readable figure
-    const std::vector<double> ticks = nice_ticks(y_range_[0], y_range_[1], intervals);
-    vtkAxis* ax = GetAxis(vtkAxis::LEFT);
-    if (ticks != y_ticks_) {
-      auto positions = vtkSmartPointer<vtkDoubleArray>::New();
-      for (double t : ticks) positions->InsertNextValue(t);
-      ax->SetCustomTickPositions(positions);
-      y_ticks_ = ticks;
-    }
-    ax->SetBehavior(vtkAxis::FIXED);
-    ax->SetRange(ticks.front(), ticks.back());
-  }
+  if (equal_ && w > 10 && h > 10) ApplyEqualAxes(w, h);
+  if (exact_x_ && w > 10) ApplyExactX();
+  if (nice_y_) ApplyNiceY();
   if (GetShowLegend()) PlaceLegend(painter);
   const bool ok = vtkChartXY::Paint(painter);
+  RecordLayout(painter);
+  painted = true;
+  return ok;
+}
+
+// One data unit per pixel on both axes, centred on the bounds.
+void PanelChart::ApplyEqualAxes(double w, double h) {
+  double x0 = bounds_[0], x1 = bounds_[1], y0 = bounds_[2], y1 = bounds_[3];
+  const double s = std::max((x1 - x0) / w, (y1 - y0) / h);  // data units per pixel
+  const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+  x0 = cx - 0.5 * s * w, x1 = cx + 0.5 * s * w;
+  y0 = cy - 0.5 * s * h, y1 = cy + 0.5 * s * h;
+  GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+  GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+  GetAxis(vtkAxis::BOTTOM)->SetRange(x0, x1);
+  GetAxis(vtkAxis::LEFT)->SetRange(y0, y1);
+}
+
+void PanelChart::ApplyExactX() {
+  // Round steps; prefer ones that divide the range so both ends are labelled.
+  const double span = x_range_[1] - x_range_[0];
+  double plot_w = std::max(10.0, static_cast<double>(this->Point2[0] - this->Point1[0]));
+  if (x_group) {
+    // Shared: from the narrowest cell of the group (known before the first
+    // paint, so the step does not wait for the other panels' layout).
+    (*x_group)[this] = GetSize().GetWidth();
+    double cell = GetSize().GetWidth();
+    for (const auto& [chart, width] : *x_group) cell = std::min(cell, width);
+    plot_w = std::max(10.0, 0.75 * cell);
+  }
+  const double steps[] = {1, 2, 5, 10, 15, 20, 30, 40, 60, 90, 120, 180, 360};
+  double step = 0;
+  for (bool dividing : {true, false}) {
+    for (double st : steps) {
+      const double n = span / st;
+      if (dividing && std::abs(n - std::round(n)) > 1e-9) continue;
+      if (plot_w / n >= tick_min_px_) {
+        step = st;
+        break;
+      }
+    }
+    if (step > 0) break;
+  }
+  if (step == 0) step = span;  // both ends only
+  vtkAxis* ax = GetAxis(vtkAxis::BOTTOM);
+  if (step != tick_step_) {
+    auto ticks = vtkSmartPointer<vtkDoubleArray>::New();
+    const double first = std::ceil(x_range_[0] / step - 1e-9) * step;
+    for (double t = first; t <= x_range_[1] + 1e-9 * span; t += step)
+      ticks->InsertNextValue(std::abs(t) < 1e-9 * span ? 0.0 : t);  // no "-0"
+    ax->SetCustomTickPositions(ticks);
+    tick_step_ = step;
+  }
+  ax->SetBehavior(vtkAxis::FIXED);
+  ax->SetRange(x_range_[0], x_range_[1]);
+}
+
+void PanelChart::ApplyNiceY() {
+  // From the cell (known at the first paint; the plot's own height waits
+  // for the legend's place, which took a render more to settle).
+  const double plot_h = std::max(10.0, 0.7 * GetSize().GetHeight());
+  const int intervals = std::clamp(static_cast<int>(plot_h / y_tick_min_px_), 2, 10);  // 10: a readable figure
+  const std::vector<double> ticks = nice_ticks(y_range_[0], y_range_[1], intervals);
+  vtkAxis* ax = GetAxis(vtkAxis::LEFT);
+  if (ticks != y_ticks_) {
+    auto positions = vtkSmartPointer<vtkDoubleArray>::New();
+    for (double t : ticks) positions->InsertNextValue(t);
+    ax->SetCustomTickPositions(positions);
+    y_ticks_ = ticks;
+  }
+  ax->SetBehavior(vtkAxis::FIXED);
+  ax->SetRange(ticks.front(), ticks.back());
+}
+
+// The plot, legend and axis ranges as drawn (ChartLayout, for the layout tests).
+void PanelChart::RecordLayout(vtkContext2D* painter) {
   layout.plot[0] = this->Point1[0], layout.plot[1] = this->Point1[1];
   layout.plot[2] = this->Point2[0], layout.plot[3] = this->Point2[1];
   if (GetShowLegend()) {
@@ -170,8 +185,6 @@ bool PanelChart::Paint(vtkContext2D* painter) {
   vtkAxis* ya = GetAxis(vtkAxis::LEFT);
   layout.axes[0] = xa->GetMinimum(), layout.axes[1] = xa->GetMaximum();
   layout.axes[2] = ya->GetMinimum(), layout.axes[3] = ya->GetMaximum();
-  painted = true;
-  return ok;
 }
 
 bool FigureFrame::Paint(vtkContext2D* painter) {
@@ -283,7 +296,17 @@ void PanelChart::PlaceLegend(vtkContext2D* painter) {
   }
 }
 
-void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) {
+namespace {
+
+using Bounds = std::array<double, 4>;  // x0, x1, y0, y1
+
+void grow(Bounds& b, double x, double y) {
+  b[0] = std::min(b[0], x), b[1] = std::max(b[1], x);
+  b[2] = std::min(b[2], y), b[3] = std::max(b[3], y);
+}
+
+// The panel's title and both axes: fonts, grid, pens and ticks scale with the text.
+void style_axes(PanelChart* chart, const Panel& panel, const ChartStyle& style) {
   const double fs = style.font_scale;
   const ChartTheme th = style.theme;
   const bool dark = th == ChartTheme::Dark;
@@ -306,21 +329,26 @@ void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) 
     ax->SetTickLength(5 * pen);
   }
   chart->GetAxis(vtkAxis::LEFT)->GetTitleProperties()->SetOrientation(90);
+}
 
-  double b[4] = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-                 std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  if (!panel.fields.empty()) {  // under the series
-    auto field = vtkSmartPointer<FieldPlot>::New();
-    field->SetField(panel.fields.front());
-    chart->AddPlot(field);
-    double fb[4];
-    field->GetBounds(fb);
-    b[0] = std::min(b[0], fb[0]), b[1] = std::max(b[1], fb[1]);
-    b[2] = std::min(b[2], fb[2]), b[3] = std::max(b[3], fb[3]);
-    // The field fills the plot: no corner is free for the legend.
-    for (double x : {fb[0], fb[1]})
-      for (double y : {fb[2], fb[3]}) chart->points.push_back({x, y});
-  }
+// The field under the series (one, if any); it fills the plot, so no corner is free for the legend.
+void add_field(PanelChart* chart, const Panel& panel, Bounds& b) {
+  if (panel.fields.empty()) return;
+  auto field = vtkSmartPointer<FieldPlot>::New();
+  field->SetField(panel.fields.front());
+  chart->AddPlot(field);
+  double fb[4];
+  field->GetBounds(fb);
+  for (double x : {fb[0], fb[1]})
+    for (double y : {fb[2], fb[3]}) {
+      grow(b, x, y);
+      chart->points.push_back({x, y});
+    }
+}
+
+void add_series(PanelChart* chart, const Panel& panel, const ChartStyle& style, Bounds& b) {
+  const double fs = style.font_scale;
+  const bool dark = style.theme == ChartTheme::Dark;
   int k = 0;
   for (const Series& s : panel.series) {
     const unsigned char white[3] = {235, 235, 235};
@@ -340,30 +368,31 @@ void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) 
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
       chart->points.push_back({s.x[i], s.y[i]});
       if (!s.markers) chart->curves.back().push_back({s.x[i], s.y[i]});
-      b[0] = std::min(b[0], s.x[i]), b[1] = std::max(b[1], s.x[i]);
-      b[2] = std::min(b[2], s.y[i]), b[3] = std::max(b[3], s.y[i]);
+      grow(b, s.x[i], s.y[i]);
     }
   }
-  if (style.marker_x && b[2] <= b[3]) {  // vertical line at the current theta
-    Series m{"", {*style.marker_x, *style.marker_x}, {b[2], b[3]}, false, false};
-    if (m.y[0] == m.y[1]) m.y[0] -= 1, m.y[1] += 1;
-    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
-    chart->marker = series_table(m);
-    line->SetInputData(chart->marker, 0, 1);
-    line->SetColor(dark ? 170 : 90, dark ? 170 : 90, dark ? 170 : 90, 255);
-    line->SetWidth(static_cast<float>(1.5 * fs));
-    line->GetPen()->SetLineType(vtkPen::DASH_DOT_LINE);
-    line->SetLegendVisibility(false);
-  }
-  if (panel.equal_axes && b[0] <= b[1] && b[2] <= b[3]) {
-    const double pad = 0.06 * std::max(b[1] - b[0], b[3] - b[2]) + 1e-12;
-    const double pb[4] = {b[0] - pad, b[1] + pad, b[2] - pad, b[3] + pad};
-    chart->SetEqualAxes(true, pb);
-  }
-  // theta axes span the data exactly (the automatic range overshoots to a
-  // "nice" 150 or 200 deg for data on 0-120 deg in narrow panels).
-  if (!panel.equal_axes && b[0] < b[1] && panel.x_label.rfind("theta", 0) == 0) chart->SetExactX(b[0], b[1], 70 * fs);
-  if (!panel.equal_axes && b[2] <= b[3]) chart->SetNiceY(b[2], b[3], 30 * fs);
+}
+
+// The dash-dotted vertical line at the current theta, over the data's y range.
+void add_marker(PanelChart* chart, const ChartStyle& style, const Bounds& b) {
+  if (!style.marker_x || b[2] > b[3]) return;
+  const double fs = style.font_scale;
+  const bool dark = style.theme == ChartTheme::Dark;
+  Series m{"", {*style.marker_x, *style.marker_x}, {b[2], b[3]}, false, false};
+  if (m.y[0] == m.y[1]) m.y[0] -= 1, m.y[1] += 1;
+  vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+  chart->marker = series_table(m);
+  line->SetInputData(chart->marker, 0, 1);
+  line->SetColor(dark ? 170 : 90, dark ? 170 : 90, dark ? 170 : 90, 255);
+  line->SetWidth(static_cast<float>(1.5 * fs));
+  line->GetPen()->SetLineType(vtkPen::DASH_DOT_LINE);
+  line->SetLegendVisibility(false);
+}
+
+void style_legend(PanelChart* chart, const Panel& panel, const ChartStyle& style) {
+  const double fs = style.font_scale;
+  const ChartTheme th = style.theme;
+  const bool dark = th == ChartTheme::Dark;
   chart->SetShowLegend(!panel.series.empty());
   vtkChartLegend* legend = chart->GetLegend();
   legend->SetInline(false);  // PanelChart::PlaceLegend may move it inside
@@ -379,6 +408,28 @@ void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) 
     legend->GetBrush()->SetColor(255, 255, 255, 230);
   legend->GetPen()->SetWidth(static_cast<float>(std::max(1.0, fs)));
   if (dark) legend->GetPen()->SetColor(140, 140, 140);
+}
+
+}  // namespace
+
+void fill_chart(PanelChart* chart, const Panel& panel, const ChartStyle& style) {
+  const double fs = style.font_scale;
+  style_axes(chart, panel, style);
+  const double inf = std::numeric_limits<double>::infinity();
+  Bounds b = {inf, -inf, inf, -inf};
+  add_field(chart, panel, b);
+  add_series(chart, panel, style, b);
+  add_marker(chart, style, b);
+  if (panel.equal_axes && b[0] <= b[1] && b[2] <= b[3]) {
+    const double pad = 0.06 * std::max(b[1] - b[0], b[3] - b[2]) + 1e-12;
+    const double pb[4] = {b[0] - pad, b[1] + pad, b[2] - pad, b[3] + pad};
+    chart->SetEqualAxes(true, pb);
+  }
+  // theta axes span the data exactly (the automatic range overshoots to a
+  // "nice" 150 or 200 deg for data on 0-120 deg in narrow panels).
+  if (!panel.equal_axes && b[0] < b[1] && panel.x_label.rfind("theta", 0) == 0) chart->SetExactX(b[0], b[1], 70 * fs);
+  if (!panel.equal_axes && b[2] <= b[3]) chart->SetNiceY(b[2], b[3], 30 * fs);
+  style_legend(chart, panel, style);
 }
 
 }  // namespace kneering::scene::detail

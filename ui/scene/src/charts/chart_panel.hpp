@@ -51,6 +51,10 @@ class PanelChart : public vtkChartXY {
   PanelChart() = default;
 
  private:
+  void ApplyEqualAxes(double w, double h);
+  void ApplyExactX();
+  void ApplyNiceY();
+  void RecordLayout(vtkContext2D* painter);
   void PlaceLegend(vtkContext2D* painter);
   bool CornerIsEmpty(int horizontal, int vertical, const vtkRectf& legend);
   // Narrow panels: a probe paint puts the legend inside (every inside corner
