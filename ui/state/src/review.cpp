@@ -76,6 +76,84 @@ AssessOptions assessment_options(const DesignState& s) {
   return o;
 }
 
+namespace {
+
+// What every row's explanation repeats: the theta t.range and the bands.
+struct RowText {
+  std::string range, bands;
+};
+
+void strength_row(const DesignAssessment& a, const RowText& t, VerdictRow& r) {
+  r.key = "strength";
+  r.criterion = "Strength";
+  r.value = "n_y = " + factor(a.yield_safety_factor) + " at θ = " + fmt("%.0f", rad_to_deg(a.theta_at_min_yield_sf)) +
+            "°; θ_max,safe = " +
+            (std::isfinite(a.theta_max_safe) ? fmt("%.0f", rad_to_deg(a.theta_max_safe)) + "°" : std::string("none"));
+  r.how = "Yield safety factor n_y = σ_y / peak von Mises bound √(σ² + 3τ²) over the ring, minimum over " + t.range +
+          " (σ_y = " + fmt("%.0f", a.design.material.yield * 1e-6) + " MPa, peak " +
+          fmt("%.0f", a.peak_von_mises * 1e-6) + " MPa). θ_max,safe: the largest θ with n_y ≥ target. " + t.bands;
+}
+
+void fatigue_row(const DesignAssessment& a, const RowText& t, VerdictRow& r) {
+  r.key = "fatigue";
+  r.criterion = "Fatigue";
+  r.value = "n_f = " + factor(a.fatigue_safety_factor);
+  r.how = "Flexion cycle " + t.range +
+          " and back: the peak von Mises history, rainflow-counted (ASTM E1049), "
+          "Goodman σ_a/σ_e + σ_m/σ_u = 1/n_f for the worst cycle (σ_e = " +
+          fmt("%.0f", a.design.material.endurance * 1e-6) +
+          " MPa, σ_u = " + fmt("%.0f", a.design.material.ultimate * 1e-6) + " MPa). " + t.bands;
+}
+
+void validity_row(const DesignAssessment& a, const RowText& /*t*/, VerdictRow& r) {
+  r.key = "validity";
+  r.criterion = "Model validity";
+  r.value = a.warnings.empty()
+                ? std::string("no warning")
+                : std::to_string(a.warnings.size()) + (a.warnings.size() == 1 ? " warning" : " warnings");
+  r.value += "; R/b = " + sig(3, a.design.R / a.design.b) + ", strain " + sig(2, 100 * a.peak_strain) + " %";
+  r.how = "Rod-model validity (MODEL.md §8): warns when R/b < 10 (curved beam: Winkler inner-fibre factor " +
+          fmt("%.3f", a.winkler_factor) +
+          "), when the peak strain σ/E exceeds 1 %, or when b/h is outside the "
+          "range the torsion formula was checked on.";
+  for (const ValidityWarning& w : a.warnings) r.how += "\n• " + w.message;
+}
+
+void sensor_row(const DesignAssessment& a, const RowText& t, VerdictRow& r) {
+  r.key = "sensor";
+  r.criterion = "Sensor";
+  const double mm_per_deg = m_to_mm(a.min_sensitivity) * deg_to_rad(1.0);
+  const double at30 = rad_to_deg(angle_resolution_at(a, deg_to_rad(30.0)));
+  r.value = std::string(a.monotonic ? "monotonic" : "NOT monotonic");
+  if (std::isfinite(at30)) r.value += ", δθ = " + sig(2, at30) + "° at 30°";
+  if (a.dead_zone_rows > 0)
+    r.value += ", dead zone to " + fmt("%.0f", rad_to_deg(a.dead_zone_end)) + "°";
+  else
+    r.value += ", no dead zone";
+  r.how = "Calibration X_e(θ) over " + t.range +
+          ": strictly monotonic?, smallest sensitivity |dX_e/dθ| (central "
+          "difference of converged solves), angle resolution δθ = δ / |dX_e/dθ| for a sensor of δ = " +
+          fmt("%g", m_to_mm(a.sensor_resolution)) +
+          " mm, and the dead zone near full extension where δθ > 1°. "
+          "Smallest |dX_e/dθ| = " +
+          sig(3, mm_per_deg) + " mm/° at θ = " + fmt("%.0f", rad_to_deg(a.theta_min_sensitivity)) +
+          "°. Fails if X_e(θ) is not strictly monotonic.";
+}
+
+void burden_row(const DesignAssessment& a, const RowText& t, VerdictRow& r) {
+  r.key = "burden";
+  r.criterion = "Wearer burden";
+  r.band = Band::Info;  // informative (no limit in §8)
+  r.value = "|Δτ_a| ≤ " + sig(3, a.max_d_tau_a) + " N·m (" + sig(2, a.pct_tau_a) + " %), |Δf_n| ≤ " +
+            sig(3, a.max_d_f_n) + " N";
+  r.how = "Largest change due to the ring over " + t.range + ": |τ_a − τ_a,noring| = " + sig(3, a.max_d_tau_a) +
+          " N·m (" + sig(2, a.pct_tau_a) + " % of the peak), |f_n − f_n,noring| = " + sig(3, a.max_d_f_n) + " N (" +
+          sig(2, a.pct_f_n) + " %), |f_θ − f_θ,noring| = " + sig(3, a.max_d_f_theta) + " N (" + sig(2, a.pct_f_theta) +
+          " %), inverse dynamics (6a-c).";
+}
+
+}  // namespace
+
 VerdictData verdict_from(const DesignAssessment& a, double theta_step_deg) {
   VerdictData v;
   if (!a.solved()) {
@@ -88,76 +166,20 @@ VerdictData verdict_from(const DesignAssessment& a, double theta_step_deg) {
   v.fatigue_safety_factor = a.fatigue_safety_factor;
   v.theta_max_safe_deg = rad_to_deg(a.theta_max_safe);
   for (const ValidityWarning& w : a.warnings) v.warnings.push_back(w.message);
-  const std::string range = "θ " + fmt("%g", rad_to_deg(a.rows.front().theta)) + "–" +
-                            fmt("%g", rad_to_deg(a.rows.back().theta)) + "° by " + fmt("%g", theta_step_deg) + "°";
+  RowText t;
+  t.range = "θ " + fmt("%g", rad_to_deg(a.rows.front().theta)) + "–" + fmt("%g", rad_to_deg(a.rows.back().theta)) +
+            "° by " + fmt("%g", theta_step_deg) + "°";
   const std::string target = factor(a.safety_target);
-  const std::string bands =
-      "Bands (MODEL.md §8): pass n ≥ " + target + " (target), marginal 1 ≤ n < " + target + ", fail n < 1.";
+  t.bands = "Bands (MODEL.md §8): pass n ≥ " + target + " (target), marginal 1 ≤ n < " + target + ", fail n < 1.";
+  using RowBuilder = void (*)(const DesignAssessment&, const RowText&, VerdictRow&);
+  static const std::vector<std::pair<std::string, RowBuilder>> builders{
+      {"strength", strength_row}, {"fatigue", fatigue_row}, {"validity", validity_row}, {"sensor", sensor_row}};
   for (const Criterion& c : a.criteria) {
     VerdictRow r;
     r.band = band_of(c.verdict);
     r.how = c.how;
-    if (c.name == "strength") {
-      r.key = "strength";
-      r.criterion = "Strength";
-      r.value =
-          "n_y = " + factor(a.yield_safety_factor) + " at θ = " + fmt("%.0f", rad_to_deg(a.theta_at_min_yield_sf)) +
-          "°; θ_max,safe = " +
-          (std::isfinite(a.theta_max_safe) ? fmt("%.0f", rad_to_deg(a.theta_max_safe)) + "°" : std::string("none"));
-      r.how = "Yield safety factor n_y = σ_y / peak von Mises bound √(σ² + 3τ²) over the ring, minimum over " + range +
-              " (σ_y = " + fmt("%.0f", a.design.material.yield * 1e-6) + " MPa, peak " +
-              fmt("%.0f", a.peak_von_mises * 1e-6) + " MPa). θ_max,safe: the largest θ with n_y ≥ target. " + bands;
-    } else if (c.name == "fatigue") {
-      r.key = "fatigue";
-      r.criterion = "Fatigue";
-      r.value = "n_f = " + factor(a.fatigue_safety_factor);
-      r.how = "Flexion cycle " + range +
-              " and back: the peak von Mises history, rainflow-counted (ASTM E1049), "
-              "Goodman σ_a/σ_e + σ_m/σ_u = 1/n_f for the worst cycle (σ_e = " +
-              fmt("%.0f", a.design.material.endurance * 1e-6) +
-              " MPa, σ_u = " + fmt("%.0f", a.design.material.ultimate * 1e-6) + " MPa). " + bands;
-    } else if (c.name == "validity") {
-      r.key = "validity";
-      r.criterion = "Model validity";
-      r.value = a.warnings.empty()
-                    ? std::string("no warning")
-                    : std::to_string(a.warnings.size()) + (a.warnings.size() == 1 ? " warning" : " warnings");
-      r.value += "; R/b = " + sig(3, a.design.R / a.design.b) + ", strain " + sig(2, 100 * a.peak_strain) + " %";
-      r.how = "Rod-model validity (MODEL.md §8): warns when R/b < 10 (curved beam: Winkler inner-fibre factor " +
-              fmt("%.3f", a.winkler_factor) +
-              "), when the peak strain σ/E exceeds 1 %, or when b/h is outside the "
-              "range the torsion formula was checked on.";
-      for (const ValidityWarning& w : a.warnings) r.how += "\n• " + w.message;
-    } else if (c.name == "sensor") {
-      r.key = "sensor";
-      r.criterion = "Sensor";
-      const double mm_per_deg = m_to_mm(a.min_sensitivity) * deg_to_rad(1.0);
-      const double at30 = rad_to_deg(angle_resolution_at(a, deg_to_rad(30.0)));
-      r.value = std::string(a.monotonic ? "monotonic" : "NOT monotonic");
-      if (std::isfinite(at30)) r.value += ", δθ = " + sig(2, at30) + "° at 30°";
-      if (a.dead_zone_rows > 0)
-        r.value += ", dead zone to " + fmt("%.0f", rad_to_deg(a.dead_zone_end)) + "°";
-      else
-        r.value += ", no dead zone";
-      r.how = "Calibration X_e(θ) over " + range +
-              ": strictly monotonic?, smallest sensitivity |dX_e/dθ| (central "
-              "difference of converged solves), angle resolution δθ = δ / |dX_e/dθ| for a sensor of δ = " +
-              fmt("%g", m_to_mm(a.sensor_resolution)) +
-              " mm, and the dead zone near full extension where δθ > 1°. "
-              "Smallest |dX_e/dθ| = " +
-              sig(3, mm_per_deg) + " mm/° at θ = " + fmt("%.0f", rad_to_deg(a.theta_min_sensitivity)) +
-              "°. Fails if X_e(θ) is not strictly monotonic.";
-    } else {
-      r.key = "burden";
-      r.criterion = "Wearer burden";
-      r.band = Band::Info;  // informative (no limit in §8)
-      r.value = "|Δτ_a| ≤ " + sig(3, a.max_d_tau_a) + " N·m (" + sig(2, a.pct_tau_a) + " %), |Δf_n| ≤ " +
-                sig(3, a.max_d_f_n) + " N";
-      r.how = "Largest change due to the ring over " + range + ": |τ_a − τ_a,noring| = " + sig(3, a.max_d_tau_a) +
-              " N·m (" + sig(2, a.pct_tau_a) + " % of the peak), |f_n − f_n,noring| = " + sig(3, a.max_d_f_n) + " N (" +
-              sig(2, a.pct_f_n) + " %), |f_θ − f_θ,noring| = " + sig(3, a.max_d_f_theta) + " N (" +
-              sig(2, a.pct_f_theta) + " %), inverse dynamics (6a-c).";
-    }
+    const auto b = std::find_if(builders.begin(), builders.end(), [&](const auto& e) { return e.first == c.name; });
+    (b != builders.end() ? b->second : burden_row)(a, t, r);
     if (!c.in_verdict) r.how += "\n(Shown for information: not part of the overall verdict.)";
     v.rows.push_back(std::move(r));
   }
