@@ -51,6 +51,7 @@ Table fea_table(const std::vector<double>& deg, const fea::RingFeaResult& f, con
   t.summary["mesh"] = fea::to_string(f.mesh);
   t.summary["element"] = f.element;
   t.summary["grading"] = f.end_grading;
+  t.summary["increment"] = f.increment;
   t.summary["nodes"] = f.nodes;
   t.summary["elements"] = f.elements;
   t.summary["ccx_time_s"] = f.ccx_time_s;

@@ -1,12 +1,14 @@
 // Per-design cache of the 3D check (fea_cache.hpp).
 #include "kneering/fea/fea_cache.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
 
 namespace kneering::fea {
 
@@ -22,13 +24,34 @@ std::string design_key(const RingDesign& d) {
   };
   s << d.material.name << ";";
   for (double v : {d.material.E, d.material.nu, d.R, d.b, d.h}) put(v);
-  s << to_string(d.knee) << ";" << to_string(d.offsets) << ";" << d.self_weight << ";";
+  s << to_string(d.torsion) << ";" << to_string(d.knee) << ";" << to_string(d.offsets) << ";" << d.self_weight << ";";
   const KneeGeometry& g = d.knee_geometry;
   for (double v : {g.r1, g.r2, g.a, g.b_e, g.x0, g.theta_t}) put(v);
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
   for (unsigned char c : s.str()) h = (h ^ c) * 1099511628211ull;
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+namespace {
+std::string run_key_of(const MeshSize& mesh, const std::string& element, double grading, double increment,
+                       double end_exclusion) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "-g%.6g-i%.6g", grading, increment);
+  std::string k = to_string(mesh) + "-" + element + buf;
+  if (end_exclusion > 0) {
+    std::snprintf(buf, sizeof buf, "-x%.6g", end_exclusion);
+    k += buf;
+  }
+  return k;
+}
+}  // namespace
+
+std::string run_key(const RingFeaOptions& o) {
+  return run_key_of(o.mesh, o.element, o.end_grading, o.increment, o.end_exclusion);
+}
+std::string run_key(const RingFeaResult& f) {
+  return run_key_of(f.mesh, f.element, f.end_grading, f.increment, f.end_exclusion);
 }
 
 fs::path fea_cache_dir() {
@@ -44,6 +67,8 @@ json to_json(const RingDesign& d, const RingFeaResult& f, const std::vector<RodC
   j["mesh"] = to_string(f.mesh);
   j["element"] = f.element;
   j["end_grading"] = f.end_grading;
+  j["increment"] = f.increment;
+  j["end_exclusion"] = f.end_exclusion;
   j["nodes"] = f.nodes;
   j["elements"] = f.elements;
   j["ccx_time_s"] = f.ccx_time_s;
@@ -66,7 +91,9 @@ CachedFea from_json(const json& j, const fs::path& file) {
   c.file = file;
   c.fea.mesh = parse_mesh_size(j.at("mesh").get<std::string>());
   c.fea.element = j.at("element").get<std::string>();
-  c.fea.end_grading = j.value("end_grading", 0.0);
+  c.fea.end_grading = j.at("end_grading").get<double>();
+  c.fea.increment = j.at("increment").get<double>();
+  c.fea.end_exclusion = j.at("end_exclusion").get<double>();
   c.fea.nodes = j.at("nodes").get<int>();
   c.fea.elements = j.at("elements").get<int>();
   c.fea.ccx_time_s = j.at("ccx_time_s").get<double>();
@@ -89,7 +116,7 @@ CachedFea from_json(const json& j, const fs::path& file) {
 fs::path store_fea(const RingDesign& design, const RingFeaResult& fea, const std::vector<RodCheck>& rod) {
   const fs::path dir = fea_cache_dir();
   fs::create_directories(dir);
-  fs::path file = dir / (design_key(design) + "-" + to_string(fea.mesh) + ".json");
+  fs::path file = dir / (design_key(design) + "-" + run_key(fea) + ".json");
   const fs::path tmp = fs::path(file.string() + ".tmp");
   {
     std::ofstream f(tmp, std::ios::binary);
@@ -100,6 +127,23 @@ fs::path store_fea(const RingDesign& design, const RingFeaResult& fea, const std
   return file;
 }
 
+namespace {
+std::optional<CachedFea> read_entry(const fs::path& file) {
+  try {
+    std::ifstream f(file);
+    if (!f) return std::nullopt;
+    return from_json(json::parse(f), file);
+  } catch (const std::exception&) {
+    return std::nullopt;  // unreadable or from another version: ignored
+  }
+}
+
+// find_cached_fea's order: larger is shown first.
+auto rank(const RingFeaResult& f) {
+  return std::make_tuple(f.element == "C3D20R", f.elements, f.end_grading > 0, -f.increment);
+}
+}  // namespace
+
 std::optional<CachedFea> find_cached_fea(const RingDesign& design) {
   const fs::path dir = fea_cache_dir();
   std::error_code ec;
@@ -109,15 +153,27 @@ std::optional<CachedFea> find_cached_fea(const RingDesign& design) {
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
     if (name.rfind(prefix, 0) != 0 || entry.path().extension() != ".json") continue;
-    try {
-      std::ifstream f(entry.path());
-      const CachedFea c = from_json(json::parse(f), entry.path());
-      if (!best || c.fea.elements > best->fea.elements) best = c;
-    } catch (const std::exception&) {
-      continue;  // unreadable or from another version: ignored
-    }
+    std::optional<CachedFea> c = read_entry(entry.path());
+    if (!c || run_key(c->fea) + ".json" != name.substr(prefix.size())) continue;
+    if (!best || rank(c->fea) > rank(best->fea)) best = std::move(c);
   }
   return best;
+}
+
+std::optional<CachedFea> find_cached_fea(const RingDesign& design, const RingFeaOptions& o) {
+  std::optional<CachedFea> c = read_entry(fea_cache_dir() / (design_key(design) + "-" + run_key(o) + ".json"));
+  if (c && run_key(c->fea) != run_key(o)) return std::nullopt;
+  return c;
+}
+
+std::vector<FeaDifference> fea_differences(const CachedFea& c) {
+  auto rel = [](double f, double r) { return r != 0 ? (f - r) / std::abs(r) : std::nan(""); };
+  std::vector<FeaDifference> out;
+  for (size_t k = 0; k < c.fea.angles.size() && k < c.rod.size(); ++k) {
+    const RingFeaAngle& a = c.fea.angles[k];
+    out.push_back({a.theta, rel(a.Xe, c.rod[k].Xe), rel(a.Mt, c.rod[k].Mt), rel(a.vm_interior, c.rod[k].vm_interior)});
+  }
+  return out;
 }
 
 }  // namespace kneering::fea

@@ -51,6 +51,8 @@ RingFeaResult read_ring_results(const RingDesign& design, const std::vector<doub
   r.mesh = o.mesh;
   r.element = o.element;
   r.end_grading = o.end_grading;
+  r.increment = o.increment;
+  r.end_exclusion = o.end_exclusion;
   r.nodes = int(mesh.nodes.size());
   r.elements = int(mesh.elements.size());
   for (size_t k = 0; k < thetas.size(); ++k) {

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "kneering/fea/fea_cache.hpp"
 #include "kneering/fea/fea_results.hpp"
@@ -168,4 +169,58 @@ TEST(FeaCache, StoredResultIsFoundForItsDesignOnly) {
   f.angles[0].Mt = 0.25;
   store_fea(d, f, {{-1.01e-3, 0.21, 2.9e8}});
   EXPECT_DOUBLE_EQ(find_cached_fea(d)->fea.angles[0].Mt, 0.25);
+}
+
+// Runs of one design that differ only in an option that changes the numbers
+// (grading, element, increment, stress exclusion) are separate entries.
+TEST(FeaCache, RunsDifferingInGradingOrElementDoNotShareAnEntry) {
+  const fs::path dir = scratch("cache-options");
+  EnvVar e("XDG_CACHE_HOME", dir.string());
+  const RingDesign d;
+  RingFeaOptions base;
+  base.mesh = {12, 2, 2};
+  RingFeaOptions uniform = base, full = base, fine_steps = base, excl = base;
+  uniform.end_grading = 0;
+  full.element = "C3D20";
+  fine_steps.increment = 0.05;
+  excl.end_exclusion = 2e-3;
+  const std::vector<RingFeaOptions> runs{base, uniform, full, fine_steps, excl};
+  std::set<std::string> files;
+  for (size_t k = 0; k < runs.size(); ++k) {
+    RingFeaResult f;
+    f.mesh = runs[k].mesh;
+    f.element = runs[k].element;
+    f.end_grading = runs[k].end_grading;
+    f.increment = runs[k].increment;
+    f.end_exclusion = runs[k].end_exclusion;
+    f.elements = 48;
+    f.angles.push_back({0.5, -1e-3, 0.1 * double(k + 1), Eigen::Vector3d::Zero(), 3e8});
+    files.insert(store_fea(d, f, {{-1e-3, 0.1, 3e8}}).string());
+    EXPECT_EQ(run_key(f), run_key(runs[k]));
+  }
+  EXPECT_EQ(files.size(), runs.size()) << "one file per run";
+  for (size_t k = 0; k < runs.size(); ++k) {
+    const auto c = find_cached_fea(d, runs[k]);
+    ASSERT_TRUE(c) << run_key(runs[k]);
+    EXPECT_DOUBLE_EQ(c->fea.angles[0].Mt, 0.1 * double(k + 1)) << run_key(runs[k]);
+    EXPECT_EQ(run_key(c->fea), run_key(runs[k]));
+  }
+  RingFeaOptions never = base;
+  never.end_grading = 0.3;
+  EXPECT_FALSE(find_cached_fea(d, never));
+  // Shown: C3D20R, same mesh, graded, the smaller increment (fine_steps) over
+  // the others; the C3D20 run never while a C3D20R one exists.
+  const auto shown = find_cached_fea(d);
+  ASSERT_TRUE(shown);
+  EXPECT_EQ(run_key(shown->fea), run_key(fine_steps));
+  const std::vector<FeaDifference> diff = fea_differences(*shown);
+  ASSERT_EQ(diff.size(), 1u);
+  EXPECT_NEAR(diff[0].Mt, (0.4 - 0.1) / 0.1, 1e-12);
+  EXPECT_NEAR(diff[0].Xe, 0, 1e-12);
+}
+
+TEST(FeaCache, TorsionConstantIsPartOfTheDesignKey) {
+  RingDesign d, polar;
+  polar.torsion = Torsion::Polar;
+  EXPECT_NE(design_key(d), design_key(polar)) << "the rod's numbers (and so the differences) change with it";
 }

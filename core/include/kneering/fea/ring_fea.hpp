@@ -47,6 +47,8 @@ struct RingFeaResult {
   MeshSize mesh;
   std::string element;
   double end_grading = 0;
+  double increment = 0.1;    // RingFeaOptions::increment of the run
+  double end_exclusion = 0;  // RingFeaOptions::end_exclusion of the run (0: b)
   int nodes = 0, elements = 0;
   double ccx_time_s = 0;
 };
