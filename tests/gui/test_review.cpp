@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fea_cache_fixture.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/state/design_state_json.hpp"
 #include "kneering/state/review.hpp"
@@ -157,4 +158,27 @@ TEST(Review, StressPlotCarriesTheStrengthsAsLines) {
   EXPECT_EQ(e->y, (std::vector<double>{500.0, 500.0}));  // the override
   EXPECT_EQ(y->x, (std::vector<double>{0.0, 120.0}));
   EXPECT_TRUE(y->dashed);
+}
+
+// The verdict carries the 3D check cached for its design (docs/FEA.md): the
+// largest differences and their angles, worked out by hand from the planted
+// numbers (fea_cache_fixture.hpp); nothing for another design.
+TEST(Review, VerdictShowsTheCachedFeaCheckOfItsDesignOnly) {
+  test::ScopedFeaCache cache;
+  const DesignState s;
+  VerdictData none;
+  add_fea_check(s.ring_design(), none);
+  EXPECT_TRUE(none.fea_check.empty()) << none.fea_check;
+  test::plant_fea(s.ring_design());
+  const VerdictData v = compute_verdict(s);
+  EXPECT_NE(v.fea_check.find("48×4×2 C3D20R"), std::string::npos) << v.fea_check;
+  EXPECT_NE(v.fea_check.find("X_e −1.54 % at 60°"), std::string::npos) << v.fea_check;
+  EXPECT_NE(v.fea_check.find("M_t −6.78 % at 120°"), std::string::npos) << v.fea_check;
+  EXPECT_NE(v.fea_how.find("θ = 60°: X_e −1.54 %, M_t +3.45 %, interior von Mises +0.00 %"), std::string::npos)
+      << v.fea_how;
+  EXPECT_NE(v.fea_how.find("θ = 120°: X_e −0.92 %, M_t −6.78 %, interior von Mises −10.00 %"), std::string::npos)
+      << v.fea_how;
+  VerdictData other;
+  add_fea_check(steel_h(0.5).ring_design(), other);
+  EXPECT_TRUE(other.fea_check.empty()) << other.fea_check;
 }

@@ -7,6 +7,7 @@
 #include <QSignalSpy>
 #include <QTimer>
 
+#include "fea_cache_fixture.hpp"
 #include "kneering/state/review.hpp"
 #include "kneering/widgets/controls_panel.hpp"
 #include "kneering/widgets/design_space_view.hpp"
@@ -150,4 +151,28 @@ TEST_F(WindowTest, EditsRespondWhileTheMapComputes) {
   ASSERT_TRUE(space->map());
   EXPECT_TRUE(space->map()->cancelled);
   EXPECT_TRUE(space->status_text().contains("Cancelled")) << space->status_text().toStdString();
+}
+
+// Issue 17: the Verdict panel shows the 3D check cached for the current design
+// (the planted numbers' largest differences, worked out by hand in
+// fea_cache_fixture.hpp), and nothing for a design without one.
+TEST_F(WindowTest, VerdictPanelShowsTheCachedFeaCheckOfTheDesign) {
+  test::ScopedFeaCache cache;
+  widgets::ControlsPanel* c = window->controls();
+  widgets::VerdictPanel* v = window->verdict();
+  const double h0 = c->h_box()->value();
+  test::plant_fea(window->state().ring_design());
+  c->h_box()->setValue(0.5);  // another design: no 3D check cached
+  ASSERT_TRUE(window->wait_until_idle(kSettleMs));
+  ASSERT_TRUE(v->verdict_state() && v->verdict_state()->h_mm == 0.5);
+  EXPECT_TRUE(v->fea_text().isEmpty()) << v->fea_text().toStdString();
+  c->h_box()->setValue(h0);  // back to the design of the planted entry
+  ASSERT_TRUE(window->wait_until_idle(kSettleMs));
+  ASSERT_TRUE(v->verdict_state() && v->verdict_state()->h_mm == h0);
+  const QString t = v->fea_text();
+  EXPECT_TRUE(t.contains(QString::fromUtf8("3D check (CalculiX 48×4×2 C3D20R)"))) << t.toStdString();
+  EXPECT_TRUE(t.contains(QString::fromUtf8("X_e −1.54 % at 60°"))) << t.toStdString();
+  EXPECT_TRUE(t.contains(QString::fromUtf8("M_t −6.78 % at 120°"))) << t.toStdString();
+  EXPECT_TRUE(v->fea_tooltip().contains(QString::fromUtf8("θ = 120°: X_e −0.92 %"))) << v->fea_tooltip().toStdString();
+  if (const char* shot = std::getenv("KNEERING_TEST_SHOT")) window->grab().save(QString::fromLocal8Bit(shot));
 }

@@ -7,6 +7,7 @@ add_library(kneering_state STATIC
   src/compare.cpp
   src/sweep_data.cpp
   src/review.cpp
+  src/review_fea.cpp
   src/label_boxes.cpp
   src/population.cpp
   src/number_format.cpp

@@ -215,11 +215,13 @@ VerdictData compute_verdict(const DesignState& s, const ReviewProgress& progress
   const AssessOptions options = assessment_options(s);
   if (!s.tolerances.empty()) {
     VerdictData v = tolerance_verdict(s, options, progress);
+    add_fea_check(s.ring_design(), v);
     v.wall_time_s = seconds_since(start);
     return v;
   }
   const DesignAssessment a = assess_design(s.ring_design(), options, s.shooting_options(), progress);
   VerdictData v = verdict_from(a, s.review.theta_step_deg);
+  add_fea_check(s.ring_design(), v);
   v.wall_time_s = seconds_since(start);
   return v;
 }

@@ -87,6 +87,12 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent), runner_(new Revie
   warnings_->setStyleSheet(QStringLiteral("color: #a64b00;"));
   warnings_->hide();
   layout->addWidget(warnings_);
+  fea_ = new QLabel;  // the cached 3D check (docs/FEA.md)
+  fea_->setObjectName("verdict_fea");
+  fea_->setWordWrap(true);
+  fea_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  fea_->hide();
+  layout->addWidget(fea_);
   governs_ = new QLabel;  // which subject / tolerance corner governs (MODEL.md §9)
   governs_->setObjectName("verdict_governs");
   governs_->setWordWrap(true);
@@ -165,6 +171,7 @@ void VerdictPanel::show_verdict(std::shared_ptr<const state::VerdictData> v, con
     }
     status_->setText(tr("The assessment stopped: %1").arg(QString::fromStdString(v->message)));
     warnings_->hide();
+    show_fea(*v);
     emit verdict_shown();
     return;
   }
@@ -185,6 +192,7 @@ void VerdictPanel::show_verdict(std::shared_ptr<const state::VerdictData> v, con
   for (const std::string& line : v->warnings) w << QStringLiteral("⚠ ") + QString::fromStdString(line);
   warnings_->setText(w.join('\n'));
   warnings_->setVisible(!w.isEmpty());
+  show_fea(*v);
   show_governs();
   status_->setText(tr("%1, θ %2–%3° by %4°, target %5 (%6 ms)")
                        .arg(QString::fromStdString(s.material))
@@ -224,6 +232,17 @@ void VerdictPanel::set_population_note(const QString& note) {
 }
 
 QString VerdictPanel::governs_text() const { return governs_->isVisible() ? governs_->text() : QString(); }
+
+QString VerdictPanel::fea_text() const {
+  return !fea_->isHidden() ? QString(fea_->text()).replace(QChar(0x00A0), ' ') : QString();
+}
+QString VerdictPanel::fea_tooltip() const { return !fea_->isHidden() ? fea_->toolTip() : QString(); }
+
+void VerdictPanel::show_fea(const state::VerdictData& v) {
+  fea_->setText(QString::fromStdString(state::keep_expressions_together(v.fea_check)));
+  fea_->setToolTip(QString::fromStdString(v.fea_how));
+  fea_->setVisible(!v.fea_check.empty());
+}
 
 void VerdictPanel::show_governs() {
   QStringList lines;

@@ -40,6 +40,10 @@ struct VerdictData {
   // With tolerances (MODEL.md §9): the corner of the worst verdict and a line saying what governs.
   std::string governing_corner;
   std::string governing;
+  // The 3D check cached for the design (docs/FEA.md), empty if none: the
+  // largest fea-vs-rod differences and a tooltip with every angle.
+  std::string fea_check;
+  std::string fea_how;
   const VerdictRow* row(const std::string& key) const;
 };
 
@@ -51,6 +55,9 @@ using ReviewProgress = std::function<bool(int done, int total)>;
 // solve fails gives a VerdictData with the message and the fail band.
 VerdictData compute_verdict(const DesignState& s, const ReviewProgress& progress = {});
 AssessOptions assessment_options(const DesignState& s);
+// Fills v.fea_check / v.fea_how from the cached 3D check of design (a small
+// file read), if one has been run (review_fea.cpp).
+void add_fea_check(const RingDesign& design, VerdictData& v);
 Band band_of(kneering::Verdict v);
 // The rows of an assessment (also used for a map cell's tooltip).
 VerdictData verdict_from(const DesignAssessment& a, double theta_step_deg);

@@ -40,6 +40,9 @@ class VerdictPanel : public QWidget {
   // corner that governs (from the verdict) and the population's note.
   void set_population_note(const QString& note);
   QString governs_text() const;
+  // The cached 3D check's line (docs/FEA.md) and its tooltip; empty if none.
+  QString fea_text() const;
+  QString fea_tooltip() const;
 
  signals:
   void verdict_shown();
@@ -53,6 +56,7 @@ class VerdictPanel : public QWidget {
   void show_verdict(std::shared_ptr<const state::VerdictData> v, const state::DesignState& s);
   void show_error(const QString& message);
   void show_governs();
+  void show_fea(const state::VerdictData& v);
   struct Row {
     QLabel *name, *value, *band;
   };
@@ -60,7 +64,7 @@ class VerdictPanel : public QWidget {
 
   ReviewRunner* runner_;
   QTimer* debounce_;
-  QLabel *overall_, *status_, *warnings_, *governs_;
+  QLabel *overall_, *status_, *warnings_, *governs_, *fea_;
   QString population_note_;
   QGridLayout* grid_;
   std::vector<std::pair<QString, Row>> rows_;
