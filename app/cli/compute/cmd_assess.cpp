@@ -33,6 +33,9 @@ void add_cached_fea(const RingDesign& design, Table& t) {
     vm.push_back(rel(a.vm_interior, c->rod[k].vm_interior));
   }
   t.summary["fea_mesh"] = fea::to_string(c->fea.mesh);
+  t.summary["fea_element"] = c->fea.element;  // which of the design's cached runs (fea_cache.hpp)
+  t.summary["fea_grading"] = c->fea.end_grading;
+  t.summary["fea_increment"] = c->fea.increment;
   t.summary["fea_theta_deg"] = deg;
   t.summary["fea_Xe_rel_diff"] = xe;
   t.summary["fea_Mt_rel_diff"] = mt;
