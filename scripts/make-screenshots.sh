@@ -101,6 +101,11 @@ if [ -x "$gui" ] && command -v xvfb-run >/dev/null; then
   window gui_presentation_model3_theta45 --no-settings --theta-deg 45 --knee-model 3 --presentation
   # Design review: the Verdict dock and the Design space map of the paper's steel ring (docs/GUI.md).
   window gui_design_review_steel --theta-deg 60 --design-space --timeout-s 600
+  # The Verdict dock with the 3D check cached for the paper's ring (docs/FEA.md; needs ccx, about a minute).
+  if command -v ccx >/dev/null; then
+    XDG_CACHE_HOME="$tmp_anim/cache" "$cli" fea --theta-deg 30:120:30 >/dev/null
+    XDG_CACHE_HOME="$tmp_anim/cache" window gui_verdict_fea_check --no-settings
+  fi
 else
   echo "make-screenshots: no $gui or no xvfb-run: GUI screenshot skipped" >&2
 fi
