@@ -81,6 +81,11 @@ if [ -x "$build/tests/render/test_export_cli" ]; then
   "$build/tests/render/test_export_cli" --gtest_filter='*RendersColouredByVonMises' >/dev/null
   cp "$build/tests/render/out/export/export_vtp_vonmises.png" "$out/export_vtp_vonmises.png"
 fi
+# The 3D check's .vtu (kneering-cli fea --out, docs/FEA.md) as ParaView shows it; needs ccx.
+if [ -x "$build/tests/render/test_fea_vtu_view" ] && command -v ccx >/dev/null; then
+  "$build/tests/render/test_fea_vtu_view" >/dev/null
+  cp "$build/tests/render/out/fea/fea_vtu_vonmises_theta90.png" "$out/fea_vtu_vonmises_theta90.png"
+fi
 
 # ---- GUI owner: the desktop window screenshot goes here (kneering --screenshot) ----
 # (needs an X server, e.g. xvfb-run -a -s "-screen 0 1280x1024x24" ...)

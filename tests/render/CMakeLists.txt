@@ -62,3 +62,14 @@ vtk_module_autoinit(TARGETS test_export_cli MODULES ${VTK_LIBRARIES})
 # knees: no overlap, inside the image, ink in each box; the JSON round trip.
 kneering_add_gtest(test_label_boxes SOURCES test_label_boxes.cpp
   LIBS kneering_png_image kneering_test_support kneering::state nlohmann_json::nlohmann_json LABELS render)
+
+# The 3D check's .vtu read back by VTK's XML reader and rendered by von Mises (docs/FEA.md).
+kneering_add_gtest(test_fea_vtu_view
+  SOURCES test_fea_vtu_view.cpp
+          ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_context.cpp
+  LIBS ${OSMESA_LIBRARY} kneering::core kneering_png_image kneering_test_support nlohmann_json::nlohmann_json
+       ${VTK_LIBRARIES}
+  LABELS render)
+target_include_directories(test_fea_vtu_view PRIVATE ${PROJECT_SOURCE_DIR}/app/cli ${PROJECT_SOURCE_DIR}/app/cli/common ${PROJECT_SOURCE_DIR}/app/cli/compute ${PROJECT_SOURCE_DIR}/app/cli/draw ${PROJECT_SOURCE_DIR}/app/cli/explore ${PROJECT_SOURCE_DIR}/app/cli/report)
+set_target_properties(test_fea_vtu_view PROPERTIES ENABLE_EXPORTS ON)
+vtk_module_autoinit(TARGETS test_fea_vtu_view MODULES ${VTK_LIBRARIES})
