@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "kneering/fea/fea_deck.hpp"
@@ -61,6 +62,11 @@ TEST(FeaClosedForm, CantileverUnderEndRotationFollowsTheArc) {
   m.rotation = Eigen::Vector3d(0, phi, 0);
   const EndResult r = solve_strip(m, {20, 2, 2}, "cantilever");
   const double I = kH * kB * kB * kB / 12;
+  // The measured errors, for docs/FEA.md (the assertions below bound them).
+  std::printf("cantilever 20x2x2: M_y %+.3f %%, u_z %+.4f %%, u_x %+.2e L\n",
+              100 * (r.rot_rf.y() / (kE * I * phi / kL) - 1),
+              100 * (r.ref_u.z() / (-kL * (1 - std::cos(phi)) / phi) - 1),
+              (r.ref_u.x() - (kL * std::sin(phi) / phi - kL)) / kL);
   EXPECT_NEAR(r.rot_rf.y(), kE * I * phi / kL, 0.005 * kE * I * phi / kL);
   EXPECT_NEAR(r.ref_u.z(), -kL * (1 - std::cos(phi)) / phi, 0.002 * kL);
   EXPECT_NEAR(r.ref_u.x(), kL * std::sin(phi) / phi - kL, 0.002 * kL);
@@ -78,6 +84,8 @@ TEST(FeaClosedForm, OppositeRotationMirrorsTheTip) {
   const EndResult a = solve_strip(plus, {12, 2, 2}, "mirror_plus");
   const EndResult b = solve_strip(minus, {12, 2, 2}, "mirror_minus");
   EXPECT_LT(a.ref_u.z(), 0) << "+Y rotation moves the tip of an X strip toward -Z";
+  std::printf("mirror: u_z %+.2e, u_x %+.2e, M_y %+.2e (relative)\n", (b.ref_u.z() + a.ref_u.z()) / a.ref_u.z(),
+              (b.ref_u.x() - a.ref_u.x()) / a.ref_u.x(), (b.rot_rf.y() + a.rot_rf.y()) / a.rot_rf.y());
   EXPECT_NEAR(b.ref_u.z(), -a.ref_u.z(), 1e-6 * std::abs(a.ref_u.z()));
   EXPECT_NEAR(b.ref_u.x(), a.ref_u.x(), 1e-6 * std::abs(a.ref_u.x()));
   EXPECT_NEAR(b.rot_rf.y(), -a.rot_rf.y(), 1e-6 * std::abs(a.rot_rf.y()));
@@ -100,6 +108,8 @@ TEST(FeaClosedForm, TwistedStripCarriesTheSaintVenantTorque) {
   const double G = kE / (2 * (1 + kNu));
   const double GJphi = G * saint_venant_torsion_constant(kB, kH) * phi;
   const double TL1 = shorter.rot_rf.x() * kL, TL2 = longer.rot_rf.x() * 2 * kL;
+  std::printf("torsion: L %+.2f %%, 2L %+.2f %%, extrapolated %+.3f %%\n", 100 * (TL1 / GJphi - 1),
+              100 * (TL2 / GJphi - 1), 100 * ((2 * TL2 - TL1) / GJphi - 1));
   EXPECT_GT(shorter.rot_rf.x(), 0) << "a positive rotation vector about X needs a positive torque";
   EXPECT_GT(TL1, TL2) << "restrained warping stiffens the shorter strip more";
   EXPECT_GT(TL2, GJphi) << "restrained warping can only stiffen";
