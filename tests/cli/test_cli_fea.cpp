@@ -68,7 +68,7 @@ TEST(CliFea, PaperRingAt60DegreesAgreesWithTheRod) {
   EXPECT_NEAR(s["fea_Mt_rel_diff"][0].get<double>(), row["Mt_rel_diff"].get<double>(), 1e-12);
   EXPECT_EQ(s["fea_mesh"], "24x2x2");
   EXPECT_EQ(s["fea_element"], "C3D20R");
-  EXPECT_DOUBLE_EQ(s["fea_grading"].get<double>(), 0.6);
+  EXPECT_DOUBLE_EQ(s["fea_grading"].get<double>(), 0.8) << "the default grading (docs/FEA.md)";
   const auto other = cli("assess --theta-deg 0:60:30 --format json --h-mm 0.7", dir);
   ASSERT_EQ(other.exit_code, 0) << other.err;
   EXPECT_FALSE(nlohmann::json::parse(other.out)["summary"].contains("fea_Mt_rel_diff"));
