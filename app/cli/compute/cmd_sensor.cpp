@@ -13,6 +13,7 @@
 #include "kneering/sensor/sensor.hpp"
 #include "kneering/sensor/xe_csv.hpp"
 #include "kneering/studies/study.hpp"
+#include "unused_options.hpp"
 
 namespace kneering::cli {
 
@@ -165,11 +166,7 @@ int run_sensor(const SensorArgs& a, bool from_csv) {
 
 void add_design_summary(Table& t, const Sensor& sensor, const SensorOptions& cal) {
   const RingDesign& d = sensor.design();
-  t.summary["knee"] = std::string(to_string(d.knee));
-  t.summary["material"] = d.material.name;
-  t.summary["b_mm"] = m_to_mm(d.b);
-  t.summary["h_mm"] = m_to_mm(d.h);
-  t.summary["R_mm"] = m_to_mm(d.R);
+  add_ring_design_summary(t, d);
   t.summary["calibration_theta_deg"] =
       format_number(cal.theta_min_deg) + ":" + format_number(cal.theta_max_deg) + ":" + format_number(cal.step_deg);
   t.summary["xe_min_mm"] = m_to_mm(sensor.xe_min());
@@ -204,8 +201,12 @@ Command register_sensor(CLI::App& app) {
   args->ring.knee = "bio";  // the paper's application: the ring on the bio-joint (Example 2)
   add_ring_options(sub, args->ring);
   add_subject_options(sub, args->subject);
-  return {sub, [args, xe, csv] {
+  return {sub, [args, xe, csv, sub] {
             if (!*xe && !*csv) throw InvalidInput("sensor needs --xe-mm V or --xe-csv FILE");
+            refuse_unused_ring_options(*sub, args->ring, {.body = true}, "sensor");
+            if (*xe)
+              refuse_given(*sub, {"--lowpass-hz", "--shank-inertia-kgm2"},
+                           "applies to a time series (--xe-csv with a t_s column), not to one --xe-mm reading");
             try {
               return run_sensor(*args, bool(*csv));
             } catch (const RingSolveFailed& e) {
