@@ -28,7 +28,7 @@ void add_cached_fea(const RingDesign& design, Table& t) {
   auto rel = [](double f, double r) { return r != 0 ? nlohmann::ordered_json((f - r) / std::abs(r)) : nullptr; };
   for (size_t k = 0; k < c->fea.angles.size() && k < c->rod.size(); ++k) {
     const fea::RingFeaAngle& a = c->fea.angles[k];
-    deg.push_back(rad_to_deg(a.theta));
+    deg.push_back(std::round(rad_to_deg(a.theta) * 1e9) / 1e9);  // 30, not 29.999999999999996
     xe.push_back(rel(a.Xe, c->rod[k].Xe));
     mt.push_back(rel(a.Mt, c->rod[k].Mt));
     vm.push_back(rel(a.vm_interior, c->rod[k].vm_interior));

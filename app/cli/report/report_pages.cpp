@@ -196,6 +196,35 @@ void scene_section(PdfDocument& doc, const ReportInput& in) {
   doc.image_png(in.knee_png, doc.reserve(1.0, 0.5));
 }
 
+namespace {
+
+// The cached 3D check (assess's fea_* keys): how it was run, then one row per angle.
+void fea_check_table(PdfDocument& doc, const nlohmann::ordered_json& s) {
+  if (!s.contains("fea_theta_deg")) {
+    doc.text("No 3D check is cached for this design (kneering-cli fea runs one).", 8.5);
+    return;
+  }
+  const std::string file = std::filesystem::path(cell_text(get(s, "fea_cache_file"))).filename().string();
+  doc.text("CalculiX (docs/FEA.md): mesh " + cell_text(get(s, "fea_mesh")) + ", " + cell_text(get(s, "fea_element")) +
+               ", grading " + cell_text(get(s, "fea_grading")) + ", increment " + cell_text(get(s, "fea_increment")) +
+               "; (fea - rod) / |rod| per angle.\nCached as " + file,
+           8.5);
+  auto percent = [](const nlohmann::ordered_json& v) {
+    if (!v.is_number()) return std::string("-");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%+.2f %%", 100 * v.get<double>());
+    return std::string(buf);
+  };
+  Rows rows;
+  const auto& deg = s.at("fea_theta_deg");
+  for (size_t k = 0; k < deg.size(); ++k)
+    rows.push_back({cell_text(deg[k]), percent(s.at("fea_Xe_rel_diff").at(k)), percent(s.at("fea_Mt_rel_diff").at(k)),
+                    percent(s.at("fea_vm_interior_rel_diff").at(k))});
+  doc.table({"theta (deg)", "X_e", "M_t", "von Mises (interior)"}, rows, {1, 1, 1, 1.6}, 8);
+}
+
+}  // namespace
+
 void tables_section(PdfDocument& doc, const ReportInput& in) {
   const auto& s = in.assess.at("summary");
   doc.section("7. Validity, 3D check, population and tolerances");
@@ -206,18 +235,12 @@ void tables_section(PdfDocument& doc, const ReportInput& in) {
       warnings += "- " + cell_text(get(w, "kind")) + ": " + cell_text(get(w, "message")) + "\n";
   doc.text(warnings.empty() ? "none" : warnings, 8.5);
   doc.heading("3D check");
-  Rows fea;
-  for (const auto& [k, v] : s.items())
-    if (k.rfind("fea", 0) == 0) fea.push_back({k, cell_text(v)});
-  if (fea.empty())
-    doc.text("No 3D check is cached for this design (kneering-cli fea runs one).", 8.5);
-  else
-    doc.table({"key", "value"}, fea, {3, 2}, 8);
+  fea_check_table(doc, s);
   doc.heading("Summary of assess (every entry)");
   Rows pairs;  // two entries per row
   std::vector<std::string> cur;
   for (const auto& [k, v] : s.items()) {
-    if (k == "warning") continue;
+    if (k == "warning" || k == "fea_cache_file" || v.is_array()) continue;  // the 3D check's table has them
     cur.push_back(k);
     cur.push_back(cell_text(v));
     if (cur.size() == 4) pairs.push_back(std::exchange(cur, {}));

@@ -3,9 +3,11 @@
 #include <cairo-pdf.h>
 #include <cairo.h>
 
+#include <algorithm>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace kneering::cli {
 
@@ -137,6 +139,37 @@ void PdfDocument::row(const std::vector<std::string>& cells, const std::vector<d
   y_ += size * kLine;
 }
 
+std::vector<std::vector<std::string>> PdfDocument::header_lines(const std::vector<std::string>& header,
+                                                                const std::vector<double>& x, double size) {
+  font(size, true, false);
+  auto width = [&](const std::string& s) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr_, s.c_str(), &e);
+    return e.x_advance;
+  };
+  std::vector<std::vector<std::string>> cells(header.size());  // per cell, its lines
+  for (size_t i = 0; i < header.size() && i + 1 < x.size(); ++i) {
+    const double room = x[i + 1] - x[i] - 3;
+    std::string line;
+    size_t start = 0;
+    while (start < header[i].size()) {
+      size_t end = header[i].find_first_of("_ ", start);
+      end = end == std::string::npos ? header[i].size() : end + 1;
+      const std::string piece = header[i].substr(start, end - start);
+      if (!line.empty() && width(line + piece) > room) cells[i].push_back(std::exchange(line, {}));
+      line += piece;
+      start = end;
+    }
+    cells[i].push_back(line);
+  }
+  size_t n = 1;
+  for (const auto& c : cells) n = std::max(n, c.size());
+  std::vector<std::vector<std::string>> lines(n, std::vector<std::string>(header.size()));
+  for (size_t i = 0; i < cells.size(); ++i)
+    for (size_t k = 0; k < cells[i].size(); ++k) lines[k][i] = cells[i][k];
+  return lines;
+}
+
 void PdfDocument::table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
                         const std::vector<double>& widths, double size) {
   const double total = std::accumulate(widths.begin(), widths.end(), 0.0);
@@ -149,19 +182,21 @@ void PdfDocument::table(const std::vector<std::string>& header, const std::vecto
     cairo_stroke(cr_);
     y_ += 3;
   };
-  ensure(3 * size * kLine);
-  if (!header.empty()) {
-    row(header, x, size, true);
+  const auto head = header_lines(header, x, size);
+  ensure((2 + static_cast<double>(head.size())) * size * kLine);
+  auto draw_header = [&] {
+    if (header.empty()) return;
+    for (const auto& line : head) row(line, x, size, true);
     rule();
-  }
+  };
+  draw_header();
   const int start_page = page_;
   int header_page = page_;
   for (const auto& r : rows) {
     ensure(size * kLine);
-    if (page_ != header_page && !header.empty()) {
+    if (page_ != header_page) {
       header_page = page_;
-      row(header, x, size, true);
-      rule();
+      draw_header();
     }
     row(r, x, size, false);
   }

@@ -50,6 +50,9 @@ class PdfDocument {
   void font(double size, bool bold, bool mono);
   std::vector<std::string> wrap(const std::string& line, double width);
   void row(const std::vector<std::string>& cells, const std::vector<double>& x, double size, bool bold);
+  // The header's cells broken after '_' or ' ' into as many lines as the widest needs.
+  std::vector<std::vector<std::string>> header_lines(const std::vector<std::string>& header,
+                                                     const std::vector<double>& x, double size);
 
   std::vector<unsigned char> bytes_;
   std::string footer_;
