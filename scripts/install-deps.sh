@@ -13,7 +13,7 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev
   xvfb xauth
   clang clang-format clang-tidy dpkg-dev
-  libcairo2-dev poppler-utils librsvg2-bin libpng-dev
+  libcairo2-dev poppler-utils librsvg2-bin libpng-dev libtheora-dev libogg-dev
   ffmpeg fonts-dejavu-core
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-pandas jupyter-nbconvert python3-ipykernel python3-matplotlib

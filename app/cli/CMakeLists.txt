@@ -48,6 +48,7 @@ set(CLI_DRAW_SOURCES
   draw/view_render.cpp
   draw/cmd_animate.cpp
   draw/frame_sink.cpp
+  draw/theora_writer.cpp
   draw/gait_draw.cpp
   draw/osmesa_context.cpp
   draw/osmesa_routing.cpp
@@ -84,6 +85,9 @@ target_link_libraries(kneering-cli-draw PRIVATE ${OSMESA_LIBRARY} kneering_cli_l
 # report: cairo writes the PDF (as the vector figures), the GUI session of the design (kneering::state).
 pkg_check_modules(CLI_CAIRO REQUIRED IMPORTED_TARGET cairo)
 target_link_libraries(kneering-cli-draw PRIVATE PkgConfig::CLI_CAIRO kneering::state)
+# libtheoraenc + libogg: animate's .ogv at the encoder's fastest speed level (draw/theora_writer.cpp).
+pkg_check_modules(CLI_THEORA REQUIRED IMPORTED_TARGET theoraenc ogg)
+target_link_libraries(kneering-cli-draw PRIVATE PkgConfig::CLI_THEORA)
 vtk_module_autoinit(TARGETS kneering-cli-draw MODULES ${VTK_LIBRARIES})
 set_target_properties(kneering-cli-draw PROPERTIES ENABLE_EXPORTS ON)
 kneering_warnings(kneering-cli-draw)

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -110,6 +111,59 @@ TEST(AnimateCli, VideoHasOneFramePerSample) {
       ogv.string());
   ASSERT_EQ(p.exit_code, 0) << p.err;
   EXPECT_EQ(p.out, "theora,320,240,11\n");  // 0, 3, ..., 30 deg
+}
+
+// Mean absolute difference per channel of two images of the same size.
+double mean_abs_difference(const Image& a, const Image& b) {
+  double sum = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const auto p = a.rgb(x, y), q = b.rgb(x, y);
+      for (int c = 0; c < 3; ++c) sum += std::abs(p[c] - q[c]);
+    }
+  return sum / (3.0 * a.width * a.height);
+}
+
+// The PNG frames are read from the context's own buffer, `render` through
+// VTK's read-back (glReadPixels): the same state draws the same pixels, and
+// a frame that follows others (actors updated in place) too.
+TEST(AnimateCli, FramesEqualARenderOfTheSameState) {
+  const fs::path dir = fresh("same_state");
+  fs::create_directories(dir);
+  const fs::path frames = dir / "frames", single = dir / "knee60.png";
+  ASSERT_EQ(run_cli("animate --view knee --theta-deg 0:60:30 --size 480x320 --out " + frames.string()).exit_code, 0);
+  ASSERT_EQ(run_cli("render --view knee --theta-deg 60 --size 480x320 --out " + single.string()).exit_code, 0);
+  EXPECT_EQ(differing_pixels(bytes(frames / "frame_0002.png"), bytes(single)), 0);
+  EXPECT_GT(differing_pixels(bytes(frames / "frame_0000.png"), bytes(single)), 500);
+}
+
+// The video shows the PNG frames: frame 2 decoded by ffmpeg (an independent
+// decoder) is the PNG frame within the losses of 4:2:0 Theora, upright (the
+// frame flipped upside down is far off) and in its colours.
+TEST(AnimateCli, VideoFramesShowThePngFrames) {
+  if (run_process("command -v ffmpeg").exit_code != 0) GTEST_SKIP() << "ffmpeg not installed";
+  const fs::path dir = fresh("video_vs_png");
+  fs::create_directories(dir);
+  const std::string args = "animate --view both --theta-deg 0:60:30 --size 480x320 --out ";
+  ASSERT_EQ(run_cli(args + (dir / "frames").string()).exit_code, 0);
+  ASSERT_EQ(run_cli(args + (dir / "v.ogv").string()).exit_code, 0);
+  const fs::path decoded = dir / "decoded2.png";
+  const ProcessResult d = run_process("ffmpeg -v error -y -i " + (dir / "v.ogv").string() +
+                                      " -vf 'select=eq(n\\,2)' -vframes 1 " + decoded.string());
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  const Image video = read_png(decoded.string()), png = read_png((dir / "frames" / "frame_0002.png").string());
+  ASSERT_EQ(video.width, 480);
+  ASSERT_EQ(video.height, 320);
+  ASSERT_EQ(png.width, 480);
+  EXPECT_LT(mean_abs_difference(video, png), 3.0);
+  Image flipped = png;
+  const size_t row = static_cast<size_t>(png.width) * png.channels;
+  for (int y = 0; y < png.height; ++y)
+    std::copy_n(png.data.begin() + static_cast<long>(row * (png.height - 1 - y)), row,
+                flipped.data.begin() + static_cast<long>(row * y));
+  EXPECT_GT(mean_abs_difference(video, flipped), 10.0);
+  // The ring's orange and the contact's red come through the colour conversion.
+  EXPECT_GT(count_pixels(video, 0, 0, 240, 320, is_ring_orange), 50);
 }
 
 TEST(AnimateCli, BadInputExitsTwoAndWritesNothing) {

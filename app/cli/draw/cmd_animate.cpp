@@ -298,7 +298,7 @@ int write_frames(const AnimateArgs& a, const AnimatePlan& p, const std::vector<R
   const fs::path dir = out.temp();
   std::unique_ptr<FrameSink> sink =
       p.video ? FrameSink::video(out.temp().string(), static_cast<int>(std::lround(a.fps)))
-              : FrameSink::pngs([dir, name = p.name](int i) { return (dir / name(i)).string(); });
+              : FrameSink::pngs([dir, name = p.name](int i) { return (dir / name(i)).string(); }, frames.has_alpha());
   std::vector<std::vector<state::LabelBox>> boxes;
   for (int i = 0; i < n; ++i) {
     if (g_stop) {

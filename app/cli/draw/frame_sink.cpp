@@ -3,12 +3,13 @@
 
 #include <png.h>
 #include <vtkImageData.h>
-#include <vtkOggTheoraWriter.h>
 
 #include <csetjmp>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+
+#include "theora_writer.hpp"
 
 namespace kneering::cli {
 
@@ -17,7 +18,8 @@ namespace {
 // One frame as PNG through libpng at zlib's fastest level with the Sub filter
 // (docs/RENDERING.md "Animations": vtkPNGWriter's default level and its
 // adaptive filter search took a third of the cycle's CPU time).
-void write_png_fast(vtkImageData* im, const std::string& path) {
+// RGBA input without alpha is written as RGB (libpng drops the filler byte).
+void write_png_fast(vtkImageData* im, const std::string& path, bool alpha) {
   int dims[3];
   im->GetDimensions(dims);
   const int w = dims[0], h = dims[1], nc = im->GetNumberOfScalarComponents();
@@ -34,9 +36,11 @@ void write_png_fast(vtkImageData* im, const std::string& path) {
   png_init_io(png, f);
   png_set_compression_level(png, 1);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_IHDR(png, info, w, h, 8, nc == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+  const bool rgba = nc == 4 && alpha;
+  png_set_IHDR(png, info, w, h, 8, rgba ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
   png_write_info(png, info);
+  if (nc == 4 && !rgba) png_set_filler(png, 0, PNG_FILLER_AFTER);
   auto* data = static_cast<unsigned char*>(im->GetScalarPointer());
   for (int y = h - 1; y >= 0; --y) png_write_row(png, data + static_cast<size_t>(y) * w * nc);  // VTK: bottom row first
   png_write_end(png, nullptr);
@@ -46,27 +50,23 @@ void write_png_fast(vtkImageData* im, const std::string& path) {
 
 }  // namespace
 
-std::unique_ptr<FrameSink> FrameSink::pngs(std::function<std::string(int)> path_of) {
+std::unique_ptr<FrameSink> FrameSink::pngs(std::function<std::string(int)> path_of, bool alpha) {
   return std::unique_ptr<FrameSink>(new FrameSink(
-      [path_of = std::move(path_of)](vtkImageData* im, int i) { write_png_fast(im, path_of(i)); }, [] {}));
+      [path_of = std::move(path_of), alpha](vtkImageData* im, int i) { write_png_fast(im, path_of(i), alpha); },
+      [] {}));
 }
 
 std::unique_ptr<FrameSink> FrameSink::video(const std::string& path, int fps) {
-  auto writer = vtkSmartPointer<vtkOggTheoraWriter>::New();
-  writer->SetFileName(path.c_str());
-  writer->SetRate(fps);
-  writer->SetQuality(2);
-  auto started = std::make_shared<bool>(false);
+  auto writer = std::make_shared<std::unique_ptr<TheoraWriter>>();  // opened at the first frame (its size)
   return std::unique_ptr<FrameSink>(new FrameSink(
-      [writer, started](vtkImageData* im, int) {
-        writer->SetInputData(im);
-        if (!*started) writer->Start(), *started = true;
-        writer->Write();
-        if (writer->GetError()) throw std::runtime_error("the Ogg/Theora writer failed");
+      [writer, path, fps](vtkImageData* im, int) {
+        int dims[3];
+        im->GetDimensions(dims);
+        if (!*writer) *writer = std::make_unique<TheoraWriter>(path, dims[0], dims[1], fps);
+        (*writer)->add(static_cast<const unsigned char*>(im->GetScalarPointer()), im->GetNumberOfScalarComponents());
       },
-      [writer, started] {
-        if (*started) writer->End();
-        if (writer->GetError()) throw std::runtime_error("the Ogg/Theora writer failed");
+      [writer] {
+        if (*writer) (*writer)->finish();
       }));
 }
 

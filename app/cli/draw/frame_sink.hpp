@@ -16,15 +16,15 @@
 #include <utility>
 
 class vtkImageData;
-class vtkOggTheoraWriter;
 
 namespace kneering::cli {
 
 class FrameSink {
  public:
-  // PNG files: path_of(i) is frame i's file.
-  static std::unique_ptr<FrameSink> pngs(std::function<std::string(int)> path_of);
-  // One Theora video at fps (frames must have even sizes).
+  // PNG files: path_of(i) is frame i's file; RGBA frames are written as
+  // RGB unless alpha.
+  static std::unique_ptr<FrameSink> pngs(std::function<std::string(int)> path_of, bool alpha = false);
+  // One Theora video at fps (frames must have even sizes; RGBA is read as RGB).
   static std::unique_ptr<FrameSink> video(const std::string& path, int fps);
   ~FrameSink();
   FrameSink(const FrameSink&) = delete;

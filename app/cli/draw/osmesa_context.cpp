@@ -55,6 +55,8 @@ OffscreenWindow::~OffscreenWindow() {
   OSMesaDestroyContext(ctx_);
 }
 
+void OffscreenWindow::finish() { window_->WaitForCompletion(); }
+
 std::vector<unsigned char> OffscreenWindow::render_png(int passes, bool alpha) {
   for (int i = 0; i < passes; ++i) window_->Render();
   auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();

@@ -26,6 +26,11 @@ class OffscreenWindow {
   // Renders the window `passes` times (0: as last rendered) and returns the image as PNG bytes
   // (RGBA with alpha: the renderers' background alpha, for --background transparent; else RGB).
   std::vector<unsigned char> render_png(int passes = 1, bool alpha = false);
+  // The context's own RGBA buffer, bottom row first (as VTK stores images):
+  // after finish(), the last frame as VTK blitted it to the window.
+  const unsigned char* pixels() const { return buffer_.data(); }
+  // Waits until the GL has drawn everything into pixels().
+  void finish();
 
  private:
   osmesa_context* ctx_ = nullptr;

@@ -6,7 +6,9 @@
 #include <vtkRenderer.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <cstring>
 #include <optional>
+#include <vector>
 
 #include "kneering/common/errors.hpp"
 #include "kneering/scene/image_style.hpp"
@@ -31,8 +33,25 @@ struct FrameRenderer::Impl {
   std::optional<scene::Scene> ring;
   std::optional<scene::KneeView> knee;
   bool camera_placed = false;
+  int width, height;
+  std::vector<vtkSmartPointer<vtkImageData>> pool;  // frames handed out; reused once released
   Impl(ViewKind v, ImageSize s, const ImageStyle& st)
-      : view(v), style(st), win(s.width * st.scale, s.height * st.scale) {}
+      : view(v),
+        style(st),
+        win(s.width * st.scale, s.height * st.scale),
+        width(s.width * st.scale),
+        height(s.height * st.scale) {}
+  // An RGBA image of the window's size that nobody else holds (no fresh
+  // allocation, hence no page faults, per frame).
+  vtkImageData* free_image() {
+    for (const auto& im : pool)
+      if (im->GetReferenceCount() == 1) return im;
+    auto im = vtkSmartPointer<vtkImageData>::New();
+    im->SetDimensions(width, height, 1);
+    im->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+    pool.push_back(im);
+    return im;
+  }
 };
 
 FrameRenderer::FrameRenderer(ViewKind view, ImageSize size, scene::SceneOptions ring_options,
@@ -101,19 +120,29 @@ std::vector<state::LabelBox> FrameRenderer::label_boxes() const {
 }
 
 vtkSmartPointer<vtkImageData> FrameRenderer::image() {
-  // A filter per frame: its output is the frame's own image (no deep copy).
+  Impl& im = *impl_;
+  if (im.style.background != Background::Transparent) {
+    // The context's own buffer, which VTK's frame blit filled: one copy into
+    // a pooled image, instead of glReadPixels' conversion to RGB and a fresh
+    // image (a third of the main thread's time, docs/RENDERING.md).
+    im.win.finish();
+    vtkSmartPointer<vtkImageData> out = im.free_image();
+    std::memcpy(out->GetScalarPointer(), im.win.pixels(), static_cast<size_t>(im.width) * im.height * 4);
+    out->Modified();
+    return out;
+  }
+  // Transparent: the renderers' alpha through VTK's read-back.
   auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(impl_->win.window());
-  if (impl_->style.background == Background::Transparent)
-    grab->SetInputBufferTypeToRGBA();
-  else
-    grab->SetInputBufferTypeToRGB();
+  grab->SetInput(im.win.window());
+  grab->SetInputBufferTypeToRGBA();
   grab->ReadFrontBufferOff();
   grab->ShouldRerenderOff();
   grab->Update();
   vtkSmartPointer<vtkImageData> out = grab->GetOutput();
   return out;
 }
+
+bool FrameRenderer::has_alpha() const { return impl_->style.background == Background::Transparent; }
 
 vtkRenderWindow* FrameRenderer::window() { return impl_->win.window(); }
 

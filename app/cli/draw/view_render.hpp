@@ -44,9 +44,11 @@ class FrameRenderer {
   // Every text drawn in the last frame (the ring's and the knee view's), in
   // pixels of the image, top-left origin (--label-boxes).
   std::vector<state::LabelBox> label_boxes() const;
-  // The last rendered frame as an image of its own (RGB, RGBA for a
-  // transparent background), for encoding on another thread.
+  // The last rendered frame as an RGBA image of its own, for encoding on
+  // another thread; its alpha is meaningful only for a transparent
+  // background (has_alpha()). Images are reused once the caller releases them.
   vtkSmartPointer<vtkImageData> image();
+  bool has_alpha() const;
   // The last rendered frame as PNG bytes.
   std::vector<unsigned char> png();
   vtkRenderWindow* window();
