@@ -17,6 +17,7 @@ add_library(kneering_scene STATIC
   src/labels/label_placement.cpp
   src/labels/scene_labels.cpp
   src/labels/unicode_text.cpp
+  src/labels/text_metrics.cpp
   src/knee/knee_drawing.cpp
   src/knee/knee_view.cpp
   src/charts/cairo_device.cpp

@@ -8,6 +8,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCullerCollection.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -29,6 +30,7 @@
 #include "kneering/common/units.hpp"
 #include "kneering/scene/image_style.hpp"
 #include "label_placement.hpp"
+#include "text_metrics.hpp"
 
 namespace kneering::scene {
 
@@ -129,6 +131,7 @@ struct KneeView::Impl {
   std::vector<KneePanel> panels;
   std::vector<double> offsets;  // world x of each panel's IPTC, mm
   std::vector<Item> items;
+  std::vector<Item> drawn;                        // what each actor holds (its polydata unchanged: no new buffers)
   std::vector<vtkSmartPointer<vtkActor>> actors;  // one per item
   std::map<std::pair<int, std::string>, vtkSmartPointer<vtkActor>> named;
   vtkSmartPointer<vtkActor> leaders;
@@ -165,9 +168,7 @@ struct KneeView::Impl {
   void place(const Frame& f, const PanelLabels& pl, const PxObstacles& obs, std::vector<PxBox>& taken, vtkPoints* lines,
              vtkCellArray* cells);
   std::array<int, 4> measure(vtkTextActor* t, int dpi) const {
-    int bb[4] = {0, 0, 0, 0};
-    vtkTextRenderer::GetInstance()->GetBoundingBox(t->GetTextProperty(), t->GetInput(), bb, dpi);
-    return {bb[0], bb[1], bb[2], bb[3]};
+    return text_bounds(t->GetTextProperty(), t->GetInput() ? t->GetInput() : "", dpi);
   }
   void put(vtkTextActor* t, double x0, double y0, int dpi) const {
     const auto bb = measure(t, dpi);
@@ -186,6 +187,7 @@ KneeView::KneeView() : impl_(std::make_unique<Impl>()) {
   Impl& im = *impl_;
   im.renderer->SetBackground(1, 1, 1);
   im.renderer->GetActiveCamera()->ParallelProjectionOn();
+  im.renderer->GetCullers()->RemoveAllItems();  // everything is in view: culling only cost time
   im.on_start->SetClientData(impl_.get());
   im.on_start->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<Impl*>(self)->layout(); });
   im.renderer->AddObserver(vtkCommand::StartEvent, im.on_start);
@@ -243,12 +245,21 @@ void KneeView::Impl::rebuild_actors() {
     renderer->RemoveActor(actors.back());
     actors.pop_back();
   }
+  drawn.resize(std::min(drawn.size(), actors.size()));
   named.clear();
   for (size_t i = 0; i < items.size(); ++i) {
     const Item& it = items[i];
     vtkActor* a = actors[i];
-    auto* mapper = vtkPolyDataMapper::SafeDownCast(a->GetMapper());
-    mapper->SetInputData(polydata(it.pts, offsets[it.panel], it.z, it.width == 0));
+    Item placed = it;
+    for (auto& p : placed.pts) p.x() += offsets[it.panel];
+    if (i >= drawn.size() || drawn[i].pts != placed.pts || drawn[i].z != it.z ||
+        (drawn[i].width == 0) != (it.width == 0))
+      vtkPolyDataMapper::SafeDownCast(a->GetMapper())
+          ->SetInputData(polydata(it.pts, offsets[it.panel], it.z, it.width == 0));
+    if (i < drawn.size())
+      drawn[i] = std::move(placed);
+    else
+      drawn.push_back(std::move(placed));
     a->GetProperty()->SetColor(it.color.r, it.color.g, it.color.b);
     a->GetProperty()->SetLineWidth(static_cast<float>(std::max(1.0, it.width * options.font_scale)));
     if (!it.name.empty()) named[{it.panel, it.name}] = a;
@@ -364,8 +375,7 @@ size_t KneeView::Impl::panel_labels(const Frame& f, size_t i, size_t ti, PanelLa
     r.anchor = f.px(l.anchor + V2(offsets[i], 0));
     for (size_t k = 0; k < forms.size(); ++k) {
       // Measured without SetInput: a changed input re-renders the text's texture.
-      int b[4] = {0, 0, 0, 0};
-      vtkTextRenderer::GetInstance()->GetBoundingBox(t->GetTextProperty(), printable(forms[k]), b, f.dpi);
+      const auto b = text_bounds(t->GetTextProperty(), printable(forms[k]), f.dpi);
       if (k == 0)
         r.width = b[1] - b[0], r.height = b[3] - b[2];
       else

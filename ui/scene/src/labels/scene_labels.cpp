@@ -22,17 +22,14 @@
 #include <numeric>
 
 #include "kneering/scene/image_style.hpp"
+#include "text_metrics.hpp"
 #include "unicode_text.hpp"
 
 namespace kneering::scene::detail {
 
 namespace {
 
-std::array<int, 4> measure(vtkTextProperty* p, const std::string& s, int dpi) {
-  int bb[4] = {0, 0, 0, 0};
-  if (!s.empty()) vtkTextRenderer::GetInstance()->GetBoundingBox(p, s, bb, dpi);
-  return {bb[0], bb[1], bb[2], bb[3]};
-}
+std::array<int, 4> measure(vtkTextProperty* p, const std::string& s, int dpi) { return text_bounds(p, s, dpi); }
 
 bool dark(vtkRenderer* r) {
   const double* c = r->GetBackground();

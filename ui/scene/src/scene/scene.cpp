@@ -9,6 +9,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellPicker.h>
 #include <vtkCoordinate.h>
+#include <vtkCullerCollection.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProp.h>
@@ -126,6 +127,7 @@ struct Scene::Impl {
   detail::Props ring, knee, axes, scale_bar, overlay;
   std::vector<detail::OverlayLine> overlay_lines;
   int overlay_font = 17;
+  double axes_key = -1e9;  // the font scale the axes were built for (negative: dark; 0: none)
   // The scale bar lies across the view: rebuilt by set_camera.
   std::optional<SceneInput> scale_input;
   double font_scale = 1;
@@ -182,6 +184,9 @@ struct Scene::Impl {
 Scene::Scene() : impl_(std::make_unique<Impl>()) {
   impl_->renderer->SetBackground(1.0, 1.0, 1.0);
   impl_->renderer->SetUseDepthPeeling(false);
+  // Every prop is in view and large: the frustum culler only cost time
+  // (bounds of every prop at every render).
+  impl_->renderer->GetCullers()->RemoveAllItems();
   impl_->picker->SetTolerance(0.002);
   impl_->picker->PickFromListOn();
   impl_->before_render->SetClientData(impl_.get());
@@ -215,7 +220,13 @@ void Scene::update(const SceneInput& in, const SceneOptions& opt) {
   detail::RingLayer ring = detail::build_ring(in, opt, f, opt.font_scale);
   bool relink = Impl::sync(im.ring, ring.props);
   relink |= Impl::sync(im.knee, opt.show_knee ? detail::build_knee(in, opt.font_scale) : detail::Props{});
-  relink |= Impl::sync(im.axes, opt.show_axes ? detail::build_axes(in, opt.font_scale) : detail::Props{});
+  // The axes depend on the font scale only (and the dark restyle changed
+  // their colours in place): built again only when one of them changes.
+  const double axes_key = opt.show_axes ? opt.font_scale * (im.dark ? -1 : 1) : 0.0;
+  if (axes_key != im.axes_key || im.axes.empty() != !opt.show_axes) {
+    relink |= Impl::sync(im.axes, opt.show_axes ? detail::build_axes(in, opt.font_scale) : detail::Props{});
+    im.axes_key = axes_key;
+  }
   im.scale_input.reset();
   detail::Props scale;
   if (opt.show_axes) {
