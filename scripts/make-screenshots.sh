@@ -101,6 +101,22 @@ if [ -x "$gui" ] && command -v xvfb-run >/dev/null; then
   window gui_presentation_model3_theta45 --no-settings --theta-deg 45 --knee-model 3 --presentation
   # Design review: the Verdict dock and the Design space map of the paper's steel ring (docs/GUI.md).
   window gui_design_review_steel --theta-deg 60 --design-space --timeout-s 600
+  # Presentation mode at 1280x800 and, with a motion, at 1920x1080 (issue 16), with
+  # their label boxes checked for clipped text.
+  window gui_presentation_1280x800 --no-settings --presentation --label-boxes "$tmp_anim/p1280.json"
+  echo "screenshots/gui_presentation_motion_1920x1080.png" >&2
+  xvfb-run -a -s "-screen 0 1920x1200x24" "$gui" --no-settings --size 1920x1080 --presentation \
+    --motion resources/motions/seated_flexion.csv --time-s 1.0 \
+    --screenshot "$out/gui_presentation_motion_1920x1080.png" --label-boxes "$tmp_anim/p1920.json"
+  for j in "$tmp_anim/p1280.json" "$tmp_anim/p1920.json"; do
+    if grep -q '"clipped": *true' "$j"; then echo "make-screenshots: clipped text in $j" >&2; fi
+  done
+  # Compare mode (Pin as A, then h = 0.2 mm), from the layout test at 1280x800.
+  if [ -x "$build/tests/gui/test_gui_layout" ]; then
+    echo "screenshots/gui_compare.png" >&2
+    KNEERING_COMPARE_SCREENSHOT="$PWD/$out/gui_compare.png" xvfb-run -a -s "-screen 0 1920x1200x24" \
+      "$build/tests/gui/test_gui_layout" --gtest_filter='*Compare*1280x800' >/dev/null
+  fi
 else
   echo "make-screenshots: no $gui or no xvfb-run: GUI screenshot skipped" >&2
 fi

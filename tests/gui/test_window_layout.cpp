@@ -8,6 +8,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QHelpEvent>
@@ -15,6 +16,8 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QProcess>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStatusBar>
@@ -23,10 +26,12 @@
 #include <QToolButton>
 #include <QToolTip>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 
 #include "kneering/state/label_boxes.hpp"
 #include "kneering/widgets/controls_panel.hpp"
+#include "kneering/widgets/main_window.hpp"
 #include "kneering/widgets/ring_view.hpp"
 #include "kneering/widgets/theme.hpp"
 #include "kneering/widgets/timeline_bar.hpp"
@@ -125,6 +130,43 @@ TEST_P(LayoutTest, OpeningAMotionKeepsTheWindowTheSliderAndTheView) {
   expect_readable("motion in presentation");
   EXPECT_GE(slider->width(), 200);
   EXPECT_GE(view_share(), 0.4);
+}
+
+// Compare mode ("Pin as A"): the half-width verdict panels wrap and grow
+// (the docks scroll as a whole), no text is clipped, and the transient
+// message ("Pinned as A: …") and the solver's status line never share pixels.
+TEST_P(LayoutTest, CompareModeHasNoClippedTextAndTheStatusLinesApart) {
+  window->pin_design();
+  window->controls()->h_box()->setValue(0.2);
+  ASSERT_TRUE(window->wait_until_idle(kSettleMs));
+  expect_readable("compare");
+  if (const char* shot = std::getenv("KNEERING_COMPARE_SCREENSHOT"); shot && GetParam().width() == 1280) {
+    QString error;
+    EXPECT_TRUE(window->save_image(window->grab_window(), QString::fromLocal8Bit(shot), &error));
+  }
+  // Both verdict docks give their panel the height its wrapped rows need and
+  // scroll as a whole over the rest (the last row below the fold at 1280x800).
+  for (const char* name : {"verdict_scroll", "verdict_a_scroll"}) {
+    auto* area = window->findChild<QScrollArea*>(name);
+    ASSERT_TRUE(area && area->widget()) << name;
+    const QWidget* panel = area->widget();
+    EXPECT_GE(panel->height(), panel->minimumSizeHint().height()) << name << ": rows squeezed";
+    EXPECT_LE(panel->width(), area->viewport()->width()) << name << ": wider than its dock";
+    EXPECT_EQ(area->verticalScrollBar()->maximum(), std::max(0, panel->height() - area->viewport()->height()))
+        << name << ": the dock does not scroll over the whole panel";
+  }
+  std::vector<state::LabelBox> status;
+  for (const auto& b : widgets::window_label_boxes(*window))
+    if (b.layer == state::LabelLayer::Widget && b.y >= window->statusBar()->mapTo(window.get(), QPoint()).y())
+      status.push_back(b);
+  ASSERT_GE(status.size(), 2u) << "the message and the solver's line are both shown";
+  for (size_t i = 0; i < status.size(); ++i)
+    for (size_t j = i + 1; j < status.size(); ++j) {
+      const QRectF a(status[i].x, status[i].y, status[i].w, status[i].h),
+          b(status[j].x, status[j].y, status[j].w, status[j].h);
+      EXPECT_FALSE(a.intersects(b)) << "'" << status[i].text << "' and '" << status[j].text << "' overlap";
+    }
+  window->unpin_design();
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, LayoutTest, ::testing::Values(QSize(1280, 800), QSize(1920, 1080)), [](const auto& p) {

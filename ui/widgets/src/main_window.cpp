@@ -192,7 +192,11 @@ void MainWindow::build_status_bar() {
   cancel_->setToolTip(tr("Cancel the plots' sweep"));
   cancel_->hide();
   connect(cancel_, &QToolButton::clicked, this, [this] { sweeper_->cancel(); });
-  statusBar()->addWidget(status_, 1);
+  // The solver's line is a permanent widget: a transient message
+  // (showMessage) is drawn left of it and never over it, and never hides it.
+  // Its explicit minimum width keeps a long line from widening the window.
+  status_->setMinimumWidth(120);
+  statusBar()->addPermanentWidget(status_);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
   build_busy_indicator();  // "solving… 1.2 s" with Cancel (main_window_look.cpp)

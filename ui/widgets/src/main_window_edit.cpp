@@ -4,6 +4,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
+#include <QScrollArea>
 #include <QFile>
 #include <QFileInfo>
 #include <QMenu>
@@ -126,10 +127,22 @@ void MainWindow::pin(const state::DesignState& s) {
     verdict_a_->setObjectName("verdict_panel_a");
     verdict_a_dock_ = new QDockWidget(tr("Verdict A (pinned)"), this);
     verdict_a_dock_->setObjectName("dock_verdict_a");
-    verdict_a_dock_->setWidget(verdict_a_);
+    // As the Verdict dock: in a scroll area, the rows wrap and grow and the
+    // dock scrolls as a whole; the two docks share the width equally.
+    auto* scroll = new QScrollArea;
+    scroll->setObjectName("verdict_a_scroll");
+    scroll->setWidget(verdict_a_);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    verdict_a_dock_->setWidget(scroll);
     verdict_a_dock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
     addDockWidget(Qt::RightDockWidgetArea, verdict_a_dock_);
-    if (auto* v = findChild<QDockWidget*>("dock_verdict")) splitDockWidget(v, verdict_a_dock_, Qt::Horizontal);
+    if (auto* v = findChild<QDockWidget*>("dock_verdict")) {
+      const int width = v->width();  // the dock area keeps its width
+      splitDockWidget(v, verdict_a_dock_, Qt::Horizontal);
+      resizeDocks({v, verdict_a_dock_}, {width / 2, width - width / 2}, Qt::Horizontal);
+    }
   }
   verdict_a_->set_state(*pinned_);
   verdict_a_dock_->show();

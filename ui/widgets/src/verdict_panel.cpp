@@ -3,8 +3,10 @@
 #include <QEvent>
 #include <QGridLayout>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "kneering/state/number_format.hpp"
 #include "kneering/widgets/glossary.hpp"
@@ -49,6 +51,7 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent), runner_(new Revie
   overall_ = new QLabel(tr("Verdict: –"));
   overall_->setObjectName("verdict_overall");
   overall_->setAlignment(Qt::AlignCenter);
+  overall_->setWordWrap(true);
   overall_->setMargin(4);
   QFont f = overall_->font();
   f.setBold(true);
@@ -75,11 +78,9 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent), runner_(new Revie
     r.name->setObjectName(QStringLiteral("verdict_name_%1").arg(kRows[i].first));
     r.value->setObjectName(QStringLiteral("verdict_value_%1").arg(kRows[i].first));
     r.band->setObjectName(QStringLiteral("verdict_band_%1").arg(kRows[i].first));
-    grid_->addWidget(r.name, i, 0);
-    grid_->addWidget(r.value, i, 1);
-    grid_->addWidget(r.band, i, 2);
     rows_.emplace_back(QString::fromLatin1(kRows[i].first), r);
   }
+  arrange(false);
   layout->addLayout(grid_);
   warnings_ = new QLabel;
   warnings_->setObjectName("verdict_warnings");
@@ -117,6 +118,7 @@ VerdictPanel::~VerdictPanel() = default;
 // QGridLayout gives a wrapped label its minimum height, not its height for
 // the width it got: the row is cut (presentation fonts). Ask for that height.
 bool VerdictPanel::eventFilter(QObject* watched, QEvent* e) {
+  if (watched == parentWidget() && e->type() == QEvent::Resize) fit_arrangement();
   if (e->type() == QEvent::Resize || e->type() == QEvent::FontChange) {
     if (auto* l = qobject_cast<QLabel*>(watched); l && l->wordWrap()) {
       const int need = l->heightForWidth(l->width());
@@ -124,6 +126,45 @@ bool VerdictPanel::eventFilter(QObject* watched, QEvent* e) {
     }
   }
   return QWidget::eventFilter(watched, e);
+}
+
+// Side by side (name, value, band) or, narrow, the value under its name and band.
+void VerdictPanel::arrange(bool stacked) {
+  stacked_ = stacked;
+  for (const auto& [key, r] : rows_)
+    for (QLabel* l : {r.name, r.value, r.band}) grid_->removeWidget(l);
+  for (int i = 0; i < static_cast<int>(rows_.size()); ++i) {
+    const Row& r = rows_[static_cast<size_t>(i)].second;
+    r.name->setWordWrap(stacked);  // "Model validity" may take two lines beside its band
+    if (stacked) {
+      grid_->addWidget(r.name, 2 * i, 0, 1, 2);
+      grid_->addWidget(r.band, 2 * i, 2);
+      grid_->addWidget(r.value, 2 * i + 1, 0, 1, 3);
+    } else {
+      grid_->addWidget(r.name, i, 0);
+      grid_->addWidget(r.value, i, 1);
+      grid_->addWidget(r.band, i, 2);
+    }
+  }
+}
+
+void VerdictPanel::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  fit_arrangement();
+}
+
+bool VerdictPanel::event(QEvent* e) {
+  if (e->type() == QEvent::ParentChange && parentWidget()) parentWidget()->installEventFilter(this);
+  return QWidget::event(e);
+}
+
+void VerdictPanel::fit_arrangement() {
+  // Below ~36 average characters the value column of the side-by-side
+  // layout is too narrow to read; hysteresis keeps the choice stable.
+  const int shown = parentWidget() ? std::min(width(), parentWidget()->width()) : width();
+  const int em = fontMetrics().averageCharWidth();
+  const bool stacked = stacked_ ? shown < 40 * em : shown < 36 * em;
+  if (stacked != stacked_) arrange(stacked);
 }
 
 VerdictPanel::Row& VerdictPanel::row(const QString& key) {

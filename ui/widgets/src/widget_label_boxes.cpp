@@ -2,6 +2,7 @@
 
 #include <QAbstractButton>
 #include <QAbstractItemView>
+#include <QAbstractScrollArea>
 #include <QAbstractSpinBox>
 #include <QComboBox>
 #include <QDockWidget>
@@ -11,6 +12,7 @@
 #include <QLineEdit>
 #include <QMainWindow>
 #include <QMenuBar>
+#include <QSizeGrip>
 #include <QStatusBar>
 #include <QStyle>
 #include <QTabBar>
@@ -32,12 +34,22 @@ struct Collector {
   const QWidget* window;
   std::vector<state::LabelBox> boxes;
 
+  // True if w lies in a scroll area that cannot scroll sideways: a text cut
+  // at its side is then lost to the reader (a squeezed dock).
+  static bool in_fixed_width_area(const QWidget* w) {
+    for (const QWidget* p = w->parentWidget(); p; p = p->parentWidget())
+      if (auto* a = qobject_cast<const QAbstractScrollArea*>(p))
+        return a->horizontalScrollBarPolicy() == Qt::ScrollBarAlwaysOff;
+    return false;
+  }
   // rect in w's coordinates, cut to what of w is visible.
   void add(const QWidget* w, const QString& text, QRect rect, bool clipped) {
     const QString plain = Qt::mightBeRichText(text) ? rich_to_plain(text) : text;
     if (plain.trimmed().isEmpty()) return;
+    const int full_width = rect.width();
     rect = rect.intersected(w->visibleRegion().boundingRect());
     if (rect.isEmpty()) return;
+    if (rect.width() < full_width - 1 && in_fixed_width_area(w)) clipped = true;
     const QPoint at = w->mapTo(window, rect.topLeft());
     state::LabelBox b;
     b.text = plain.simplified().toStdString();
@@ -143,11 +155,16 @@ struct Collector {
       if (a->isVisible() && !r.isEmpty()) add(mb, QString(a->text()).remove('&'), r, !mb->rect().contains(r));
     }
   }
+  // The transient message, where QStatusBar draws it: from x = 6 to the
+  // first permanent widget shown (the normal ones are hidden meanwhile).
   void status_bar(const QStatusBar* s) {
     const QString m = s->currentMessage();
     if (m.isEmpty()) return;
-    const int need = QFontMetrics(s->font()).horizontalAdvance(m) + 8;
-    add(s, m, s->rect(), need > s->width());
+    int right = s->width() - 12;
+    for (const QWidget* c : s->findChildren<QWidget*>(Qt::FindDirectChildrenOnly))
+      if (c->isVisible() && !qobject_cast<const QSizeGrip*>(c)) right = std::min(right, c->x() - 2);
+    const int need = QFontMetrics(s->font()).horizontalAdvance(m);
+    add(s, m, QRect(6, 0, std::max(1, std::min(need, right - 6)), s->height()), need > right - 6);
   }
 
   void visit(const QWidget* w) {

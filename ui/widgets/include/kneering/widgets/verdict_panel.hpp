@@ -47,8 +47,15 @@ class VerdictPanel : public QWidget {
  protected:
   // A row's value grows to the height its wrapped text needs at its width.
   bool eventFilter(QObject* watched, QEvent* e) override;
+  // Narrow (a half-width panel in compare mode): each value on its own line
+  // under its name and band, so that it wraps in the whole width. The width
+  // that counts is the one shown: the scroll area's viewport (the parent).
+  void resizeEvent(QResizeEvent* e) override;
+  bool event(QEvent* e) override;
 
  private:
+  void arrange(bool stacked);
+  void fit_arrangement();
   void start();
   void show_verdict(std::shared_ptr<const state::VerdictData> v, const state::DesignState& s);
   void show_error(const QString& message);
@@ -63,6 +70,7 @@ class VerdictPanel : public QWidget {
   QLabel *overall_, *status_, *warnings_, *governs_;
   QString population_note_;
   QGridLayout* grid_;
+  bool stacked_ = false;
   std::vector<std::pair<QString, Row>> rows_;
   std::optional<state::DesignState> requested_, shown_state_;
   std::shared_ptr<const state::VerdictData> shown_;
