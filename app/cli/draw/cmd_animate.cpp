@@ -306,9 +306,11 @@ int write_frames(const AnimateArgs& a, const AnimatePlan& p, const std::vector<R
       std::cerr << "kneering-cli animate: interrupted at frame " << i << "/" << n << "; nothing written\n";
       return kExitInterrupted;
     }
-    frames.render(frame_state(p, ring, i));
-    sink->push(frames.image(), i);
+    if (i == 0) frames.prepare(frame_state(p, ring, 0));
+    frames.draw();
     if (a.label_boxes) boxes.push_back(frames.label_boxes());
+    if (i + 1 < n) frames.prepare(frame_state(p, ring, i + 1));  // while frame i is rasterized
+    sink->push(frames.image(), i);
     progress("frame", i + 1, n);
   }
   sink->finish();

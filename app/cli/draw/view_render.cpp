@@ -86,6 +86,13 @@ FrameRenderer::~FrameRenderer() {
 }
 
 void FrameRenderer::render(const FrameState& state) {
+  prepare(state);
+  draw();
+}
+
+void FrameRenderer::draw() { impl_->win.window()->Render(); }
+
+void FrameRenderer::prepare(const FrameState& state) {
   Impl& im = *impl_;
   if (im.ring) {
     im.ring->update(state.ring, im.ring_options);
@@ -104,7 +111,6 @@ void FrameRenderer::render(const FrameState& state) {
     o.dark_background = im.style.background == Background::Dark;
     im.knee->update(state.knee, o);
   }
-  im.win.window()->Render();
 }
 
 std::vector<unsigned char> FrameRenderer::png() {

@@ -39,8 +39,13 @@ class FrameRenderer {
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
-  // Updates the views to state and renders the window.
+  // Updates the views to state and renders the window (prepare, draw).
   void render(const FrameState& state);
+  // The two halves: prepare() changes only VTK's objects on the CPU (no GL
+  // call), so an animation prepares frame i + 1 while llvmpipe's threads
+  // still rasterize frame i, before image() waits for them.
+  void prepare(const FrameState& state);
+  void draw();
   // Every text drawn in the last frame (the ring's and the knee view's), in
   // pixels of the image, top-left origin (--label-boxes).
   std::vector<state::LabelBox> label_boxes() const;

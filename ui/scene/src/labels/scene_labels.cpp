@@ -156,6 +156,7 @@ void SceneLabels::place_anchored(const PxBox& area, const PxObstacles& obstacles
   std::vector<std::vector<std::string>> forms;
   std::vector<std::vector<std::array<int, 4>>> bbs;
   std::vector<vtkTextActor*> actors;
+  auto scratch = vtkSmartPointer<vtkTextProperty>::New();
   for (const auto& l : anchored_) {
     if (!l->GetVisibility() || !l->GetInput() || !*l->GetInput()) continue;
     const double* x = l->GetPosition();
@@ -172,10 +173,14 @@ void SceneLabels::place_anchored(const PxBox& area, const PxObstacles& obstacles
       continue;
     a[0] = std::clamp(a[0], area.x0, area.x1), a[1] = std::clamp(a[1], area.y0, area.y1);
     vtkTextActor* t = text(used_++);
-    t->GetTextProperty()->ShallowCopy(l->GetTextProperty());
-    t->GetTextProperty()->SetJustificationToLeft();
-    t->GetTextProperty()->SetVerticalJustificationToBottom();
-    use_unicode_font(t->GetTextProperty());
+    // The style is made up on a scratch property and copied in one go: the
+    // setters leave an unchanged property unmodified, so the text's texture
+    // is rendered again only when its text or style really changed.
+    scratch->ShallowCopy(l->GetTextProperty());
+    scratch->SetJustificationToLeft();
+    scratch->SetVerticalJustificationToBottom();
+    use_unicode_font(scratch);
+    t->GetTextProperty()->ShallowCopy(scratch);
     std::vector<std::string> f = {unicode_label(l->GetInput())};
     for (const std::string& s : shorter_forms(l->GetInput())) f.push_back(unicode_label(s));
     LabelRequest r;
