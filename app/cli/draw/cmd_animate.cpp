@@ -14,9 +14,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <tuple>
 
 #include "cli_common.hpp"
 #include "frame_sink.hpp"
@@ -288,8 +290,42 @@ void write_frame_boxes(const std::vector<std::vector<state::LabelBox>>& frames, 
   write_file_atomically(path, std::vector<unsigned char>(text.begin(), text.end()), "--label-boxes");
 }
 
-// Renders every frame and hands it to the encoder thread (FrameSink), which
-// writes it while the next one renders.
+// A state drawn again later (the way down of the default cycle repeats the
+// way up): for each frame, the frame whose image it shows (itself: render
+// it) and whether its image is kept for a repeat. Equal theta, omega and
+// caption draw the same picture; the kept images stay within kReuseBytes.
+struct FramePlan {
+  std::vector<int> source;
+  std::vector<bool> keep;
+  std::vector<int> last_use;  // the last frame showing frame k's image
+};
+constexpr size_t kReuseBytes = size_t{256} << 20;
+
+FramePlan plan_frames(const Samples& s, size_t image_bytes) {
+  const int n = static_cast<int>(s.theta.size());
+  FramePlan f{std::vector<int>(n), std::vector<bool>(n, false), std::vector<int>(n)};
+  std::map<std::tuple<double, double, std::string>, std::vector<int>> same;
+  for (int i = 0; i < n; ++i) same[{s.theta[i], s.omega[i], caption(s, i)}].push_back(i);
+  size_t kept = 0;
+  std::vector<size_t> next(same.size(), 0);
+  for (int i = 0; i < n; ++i) {
+    const std::vector<int>& group = same[{s.theta[i], s.omega[i], caption(s, i)}];
+    f.source[i] = i;
+    f.last_use[i] = i;
+    if (group.front() != i && f.keep[group.front()]) {
+      f.source[i] = group.front();
+      f.last_use[group.front()] = i;
+      if (i == group.back()) kept -= image_bytes;
+    } else if (group.front() == i && group.size() > 1 && kept + image_bytes <= kReuseBytes) {
+      f.keep[i] = true;
+      kept += image_bytes;
+    }
+  }
+  return f;
+}
+
+// Renders every frame that is not a repeat and hands it to the encoder
+// thread (FrameSink), which writes it while the next one renders.
 int write_frames(const AnimateArgs& a, const AnimatePlan& p, const std::vector<RingSolution>& ring) {
   const int n = static_cast<int>(p.samples.theta.size());
   PendingOutput out(a.out, p.video);
@@ -299,18 +335,35 @@ int write_frames(const AnimateArgs& a, const AnimatePlan& p, const std::vector<R
   std::unique_ptr<FrameSink> sink =
       p.video ? FrameSink::video(out.temp().string(), static_cast<int>(std::lround(a.fps)))
               : FrameSink::pngs([dir, name = p.name](int i) { return (dir / name(i)).string(); }, frames.has_alpha());
+  const FramePlan plan =
+      plan_frames(p.samples, size_t{4} * p.size.width * p.size.height * p.style.scale * p.style.scale);
+  auto next_render = [&](int i) {
+    while (i < n && plan.source[i] != i) ++i;
+    return i;
+  };
   std::vector<std::vector<state::LabelBox>> boxes;
+  std::map<int, vtkSmartPointer<vtkImageData>> kept;
+  if (next_render(0) < n) frames.prepare(frame_state(p, ring, next_render(0)));
   for (int i = 0; i < n; ++i) {
     if (g_stop) {
       sink.reset();
       std::cerr << "kneering-cli animate: interrupted at frame " << i << "/" << n << "; nothing written\n";
       return kExitInterrupted;
     }
-    if (i == 0) frames.prepare(frame_state(p, ring, 0));
+    const int src = plan.source[i];
+    if (src != i) {  // a repeat: the earlier frame's image and texts
+      sink->push(kept.at(src), i);
+      if (a.label_boxes) boxes.push_back(boxes[static_cast<size_t>(src)]);
+      if (plan.last_use[src] == i) kept.erase(src);
+      progress("frame", i + 1, n);
+      continue;
+    }
     frames.draw();
     if (a.label_boxes) boxes.push_back(frames.label_boxes());
-    if (i + 1 < n) frames.prepare(frame_state(p, ring, i + 1));  // while frame i is rasterized
-    sink->push(frames.image(), i);
+    if (next_render(i + 1) < n) frames.prepare(frame_state(p, ring, next_render(i + 1)));  // while i is rasterized
+    vtkSmartPointer<vtkImageData> image = frames.image();
+    if (plan.keep[i]) kept[i] = image;
+    sink->push(image, i);
     progress("frame", i + 1, n);
   }
   sink->finish();
