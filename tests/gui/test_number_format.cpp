@@ -55,7 +55,10 @@ TEST(NumberFormat, ExpressionsDoNotBreakInside) {
   const std::string nb = "\u00A0";
   EXPECT_EQ(keep_expressions_together("n_y = 2.3 at θ = 40°"),
             "n_y" + nb + "=" + nb + "2.3 at θ" + nb + "=" + nb + "40°");
-  EXPECT_EQ(keep_expressions_together("|Δτ_a| ≤ 0.062 N·m"), "|Δτ_a|" + nb + "≤" + nb + "0.062" + nb + "N·m");
+  const std::string wj = "\u2060";  // word joiner: no break after an opening bar
+  EXPECT_EQ(keep_expressions_together("|Δτ_a| ≤ 0.062 N·m"), "|" + wj + "Δτ_a|" + nb + "≤" + nb + "0.062" + nb + "N·m");
+  EXPECT_EQ(keep_expressions_together("(6.6 %), |Δf_n| ≤ 2.90 N"),
+            "(6.6" + nb + "%), |" + wj + "Δf_n|" + nb + "≤" + nb + "2.90" + nb + "N");
 }
 
 TEST(NumberFormat, WrapKeepsLinesShortAndWordsWhole) {

@@ -76,8 +76,14 @@ TEST(AnimateCli, DefaultCycleReturnsToTheStart) {
   EXPECT_EQ(files.back(), "knee_120.png");
   EXPECT_EQ(differing_pixels(bytes(out / "knee_000.png"), bytes(out / "knee_120.png")), 0);
   EXPECT_GT(differing_pixels(bytes(out / "knee_000.png"), bytes(out / "knee_060.png")), 500);
-  // Symmetric about the turn: 118 deg on the way up and on the way down.
+  // Symmetric about the turn: 118 deg on the way up and on the way down (the
+  // way down shows the images of the way up, not rendered again), and that
+  // image is the one a fresh render of 118 deg draws.
   EXPECT_EQ(differing_pixels(bytes(out / "knee_059.png"), bytes(out / "knee_061.png")), 0);
+  const fs::path single = fresh("cycle_118.png");
+  ASSERT_EQ(run_cli("render --view knee --size 160x120 --theta-deg 118 --out " + single.string()).exit_code, 0);
+  EXPECT_EQ(differing_pixels(bytes(out / "knee_061.png"), bytes(single)), 0);
+  EXPECT_GT(differing_pixels(bytes(out / "knee_060.png"), bytes(single)), 20);  // 120 deg is not 118
 }
 
 TEST(AnimateCli, MotionGivesOneFramePerSample) {

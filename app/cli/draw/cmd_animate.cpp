@@ -274,7 +274,7 @@ FrameState frame_state(const AnimatePlan& p, const std::vector<RingSolution>& ri
   FrameState st;
   st.ring = scene::SceneInput{p.design, shows_ring(p.view) ? ring[i] : RingSolution{}, p.knee, s.theta[i], ""};
   if (shows_ring(p.view))
-    st.ring.status = (s.t.empty() ? std::string() : caption(s, i) + "   ") + ring[i].summary.BriefReport();
+    st.ring.status = (s.t.empty() ? std::string() : caption(s, i) + "   ") + scene::solver_line(ring[i].summary);
   st.knee = {p.design.knee_geometry, p.models, s.theta[i], s.omega[i], caption(s, i)};
   return st;
 }

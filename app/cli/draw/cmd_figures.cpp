@@ -58,7 +58,7 @@ void write_scene_images(const std::filesystem::path& dir, ImageSize size, ImageS
   scene::SceneInput in{design, model.solve(theta), KneeModel::Pin, theta, ""};
   if (!in.ring.summary.IsSolutionUsable())
     throw RingSolveFailed("scene: ring solve failed at theta = 45 deg: " + in.ring.summary.BriefReport());
-  in.status = in.ring.summary.BriefReport();
+  in.status = scene::solver_line(in.ring.summary);
   scene::SceneOptions opt;
   opt.color = scene::ColorField::Twist;
   write_file_atomically((dir / "scene_iso.png").string(),

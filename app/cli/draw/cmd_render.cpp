@@ -111,7 +111,7 @@ int run_render(const RenderArgs& a) {
               << " deg did not converge: " << in.ring.summary.BriefReport() << "\n";
     return kExitNotConverged;
   }
-  in.status = in.ring.summary.BriefReport();
+  in.status = scene::solver_line(in.ring.summary);
   if (view == ViewKind::Both) {
     FrameRenderer frames(view, size, opt, camera, style);
     frames.render({in, knee_in});

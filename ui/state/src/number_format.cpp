@@ -102,6 +102,10 @@ std::string keep_expressions_together(const std::string& text) {
       }
     }
     out += text[i];
+    // An opening bar ("|Δf_n|"): UAX #14 lets a line break after "|"; a
+    // word joiner (U+2060) keeps it with what it encloses.
+    const bool opens = text[i] == '|' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '(');
+    if (opens && i + 1 < text.size() && text[i + 1] != ' ') out += "\u2060";
   }
   return out;
 }

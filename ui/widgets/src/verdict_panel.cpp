@@ -244,7 +244,7 @@ void VerdictPanel::show_error(const QString& message) {
 
 QString VerdictPanel::value_text(const QString& key) const {
   for (const auto& [k, r] : rows_)
-    if (k == key) return QString(r.value->text()).replace(QChar(0x00A0), ' ');
+    if (k == key) return QString(r.value->text()).replace(QChar(0x00A0), ' ').remove(QChar(0x2060));
   return {};
 }
 QString VerdictPanel::band_text(const QString& key) const {

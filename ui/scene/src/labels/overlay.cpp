@@ -111,10 +111,27 @@ std::vector<OverlayLine> overlay_lines(const SceneInput& in, const SceneOptions&
            nz(m_to_mm(r.Ze), 3)),
        1},
       {unicode_label(fmt("M_t = %+.5g N mm   (M_t R / E I33 = %+.4g)", r.Mt * 1e3, r.Mt_norm)), 2},
-      {"solver: " + (in.status.empty() ? r.summary.BriefReport() : in.status), 3},
+      {"solver: " + (in.status.empty() ? solver_line(r.summary) : in.status), 3},
       {"axes: X flexion axis, Y femur (e1), Z gravity (e2); knee plane at X = R", 8},
   };
 }
+
+}  // namespace kneering::scene::detail
+
+namespace kneering::scene {
+
+std::string solver_line(const ShootingSummary& s) {
+  if (s.termination != Termination::Converged) return s.BriefReport();
+  char buf[160];
+  const double ms = s.wall_time_s * 1e3;
+  std::snprintf(buf, sizeof buf, "converged in %d iteration%s, residual %.1e, %.*f ms", s.iterations,
+                s.iterations == 1 ? "" : "s", s.residual, ms < 10 ? 1 : 0, ms);
+  return buf;
+}
+
+}  // namespace kneering::scene
+
+namespace kneering::scene::detail {
 
 Props build_overlay(const SceneInput& /*in*/, const SceneOptions& /*opt*/, const FieldValues* field,
                     double font_scale) {

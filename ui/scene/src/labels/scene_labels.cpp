@@ -196,7 +196,8 @@ void SceneLabels::place_anchored(const PxBox& area, const PxObstacles& obstacles
     req.push_back(r), forms.push_back(f), bbs.push_back(b), actors.push_back(t);
   }
   const double fs = std::max(1.0, overlay_font_ / 17.0);
-  const auto placed = place_labels(req, obstacles, area, std::round(2 * fs), fixed);
+  // 4 px apart: at 2 px a label beside another read as one ("C IPTC (x_C = …)").
+  const auto placed = place_labels(req, obstacles, area, std::round(4 * fs), fixed);
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   for (size_t i = 0; i < placed.size(); ++i) {

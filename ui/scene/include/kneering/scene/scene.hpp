@@ -44,6 +44,10 @@ struct SceneInput {
   std::string status;                                // solver status line for the overlay
 };
 
+// The solver's report as a person reads it in the overlay: "converged in 5
+// iterations, residual 5.5e-13, 2.3 ms" (BriefReport prints every digit).
+std::string solver_line(const ShootingSummary& s);
+
 // A point picked on the ring: the nearest centreline station.
 struct RingPick {
   double s = 0;      // arc length, m

@@ -24,7 +24,8 @@ std::string format_residual(double v);
 std::string format_si(double v, const std::string& unit, int sig);
 
 // Non-breaking spaces around "=", "≤", "≥" and before units, so that a line
-// wraps between expressions ("n_y = 2.3 at θ = 40°; …"), never inside one.
+// wraps between expressions ("n_y = 2.3 at θ = 40°; …"), never inside one;
+// a word joiner after an opening "|" keeps "|Δf_n|" whole.
 std::string keep_expressions_together(const std::string& text);
 
 // Wraps plain text at spaces into lines of at most `width` characters (code
