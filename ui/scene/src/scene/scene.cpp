@@ -22,9 +22,11 @@
 #include <vtkTextRenderer.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include "kneering/common/errors.hpp"
 #include "kneering/scene/image_style.hpp"
@@ -127,6 +129,31 @@ struct Scene::Impl {
   detail::Props ring, knee, axes, scale_bar, overlay;
   std::vector<detail::OverlayLine> overlay_lines;
   int overlay_font = 17;
+  // The camera as the last preset placed it, for the viewport's aspect then:
+  // a view resized while nobody moved the camera is fitted again (a GUI view
+  // switched to half its width kept a camera that cut the ring).
+  std::optional<CameraPreset> fitted_preset;
+  std::array<double, 10> fitted{};
+  double fitted_aspect = 0;
+  std::array<double, 10> camera_state() const {
+    vtkCamera* c = renderer->GetActiveCamera();
+    std::array<double, 10> v{};
+    c->GetPosition(&v[0]);
+    c->GetFocalPoint(&v[3]);
+    c->GetViewUp(&v[6]);
+    v[9] = c->GetViewAngle();
+    return v;
+  }
+  double aspect() const {
+    const int* sz = renderer->GetSize();
+    return sz[0] > 0 && sz[1] > 0 ? double(sz[0]) / sz[1] : 0.0;
+  }
+  void place_camera(CameraPreset preset);
+  void refit_if_resized() {
+    const double a = aspect();
+    if (fitted_preset && a > 0 && std::abs(a - fitted_aspect) > 0.01 * a && camera_state() == fitted)
+      place_camera(*fitted_preset);
+  }
   double axes_key = -1e9;  // the font scale the axes were built for (negative: dark; 0: none)
   // The scale bar lies across the view: rebuilt by set_camera.
   std::optional<SceneInput> scale_input;
@@ -192,6 +219,7 @@ Scene::Scene() : impl_(std::make_unique<Impl>()) {
   impl_->before_render->SetClientData(impl_.get());
   impl_->before_render->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
     auto* im = static_cast<Impl*>(self);
+    im->refit_if_resized();
     im->labels.layout(im->obstacles());
   });
   impl_->renderer->AddObserver(vtkCommand::StartEvent, impl_->before_render);
@@ -270,8 +298,8 @@ void Scene::set_dark_background(bool dark) {
 
 std::vector<state::LabelBox> Scene::label_boxes() const { return impl_->labels.boxes(); }
 
-void Scene::set_camera(CameraPreset preset) {
-  vtkCamera* cam = impl_->renderer->GetActiveCamera();
+void Scene::Impl::place_camera(CameraPreset preset) {
+  vtkCamera* cam = renderer->GetActiveCamera();
   // The thigh frame has gravity along +Z: screen "up" is -Z except in the top view.
   Vec3 dir(0.55, 1.0, -0.75), up(0, 0, -1);
   switch (preset) {
@@ -290,11 +318,11 @@ void Scene::set_camera(CameraPreset preset) {
       break;  // from anterior
   }
   dir.normalize();
-  impl_->place_scale_bar(preset == CameraPreset::Side ? 1 : 0);
-  impl_->thigh_label_visible = preset != CameraPreset::Side;
-  if (impl_->thigh_label) impl_->thigh_label->SetVisibility(impl_->thigh_label_visible);
+  place_scale_bar(preset == CameraPreset::Side ? 1 : 0);
+  thigh_label_visible = preset != CameraPreset::Side;
+  if (thigh_label) thigh_label->SetVisibility(thigh_label_visible);
   double bounds[6];
-  visible_bounds(impl_->renderer, bounds);
+  visible_bounds(renderer, bounds);
   Vec3 c(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
   if (!std::isfinite(c.x()) || bounds[0] > bounds[1]) c = Vec3(76, 0, -30);
   cam->SetFocalPoint(c.x(), c.y(), c.z());
@@ -303,16 +331,21 @@ void Scene::set_camera(CameraPreset preset) {
   cam->SetViewAngle(30);
   const bool any = bounds[0] <= bounds[1];
   if (any)
-    impl_->renderer->ResetCamera(bounds);
+    renderer->ResetCamera(bounds);
   else
-    impl_->renderer->ResetCamera();
+    renderer->ResetCamera();
   cam->Zoom(1.25);
   if (any)
-    impl_->renderer->ResetCameraClippingRange(bounds);
+    renderer->ResetCameraClippingRange(bounds);
   else
-    impl_->renderer->ResetCameraClippingRange();
-  impl_->camera_placed = true;
+    renderer->ResetCameraClippingRange();
+  camera_placed = true;
+  fitted_preset = preset;
+  fitted = camera_state();
+  fitted_aspect = aspect();
 }
+
+void Scene::set_camera(CameraPreset preset) { impl_->place_camera(preset); }
 
 std::optional<RingPick> Scene::pick(int x, int y) {
   vtkRenderer* ren = impl_->renderer;
