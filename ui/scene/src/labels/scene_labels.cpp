@@ -22,17 +22,14 @@
 #include <numeric>
 
 #include "kneering/scene/image_style.hpp"
+#include "text_metrics.hpp"
 #include "unicode_text.hpp"
 
 namespace kneering::scene::detail {
 
 namespace {
 
-std::array<int, 4> measure(vtkTextProperty* p, const std::string& s, int dpi) {
-  int bb[4] = {0, 0, 0, 0};
-  if (!s.empty()) vtkTextRenderer::GetInstance()->GetBoundingBox(p, s, bb, dpi);
-  return {bb[0], bb[1], bb[2], bb[3]};
-}
+std::array<int, 4> measure(vtkTextProperty* p, const std::string& s, int dpi) { return text_bounds(p, s, dpi); }
 
 bool dark(vtkRenderer* r) {
   const double* c = r->GetBackground();
@@ -159,6 +156,7 @@ void SceneLabels::place_anchored(const PxBox& area, const PxObstacles& obstacles
   std::vector<std::vector<std::string>> forms;
   std::vector<std::vector<std::array<int, 4>>> bbs;
   std::vector<vtkTextActor*> actors;
+  auto scratch = vtkSmartPointer<vtkTextProperty>::New();
   for (const auto& l : anchored_) {
     if (!l->GetVisibility() || !l->GetInput() || !*l->GetInput()) continue;
     const double* x = l->GetPosition();
@@ -175,10 +173,14 @@ void SceneLabels::place_anchored(const PxBox& area, const PxObstacles& obstacles
       continue;
     a[0] = std::clamp(a[0], area.x0, area.x1), a[1] = std::clamp(a[1], area.y0, area.y1);
     vtkTextActor* t = text(used_++);
-    t->GetTextProperty()->ShallowCopy(l->GetTextProperty());
-    t->GetTextProperty()->SetJustificationToLeft();
-    t->GetTextProperty()->SetVerticalJustificationToBottom();
-    use_unicode_font(t->GetTextProperty());
+    // The style is made up on a scratch property and copied in one go: the
+    // setters leave an unchanged property unmodified, so the text's texture
+    // is rendered again only when its text or style really changed.
+    scratch->ShallowCopy(l->GetTextProperty());
+    scratch->SetJustificationToLeft();
+    scratch->SetVerticalJustificationToBottom();
+    use_unicode_font(scratch);
+    t->GetTextProperty()->ShallowCopy(scratch);
     std::vector<std::string> f = {unicode_label(l->GetInput())};
     for (const std::string& s : shorter_forms(l->GetInput())) f.push_back(unicode_label(s));
     LabelRequest r;
@@ -194,7 +196,8 @@ void SceneLabels::place_anchored(const PxBox& area, const PxObstacles& obstacles
     req.push_back(r), forms.push_back(f), bbs.push_back(b), actors.push_back(t);
   }
   const double fs = std::max(1.0, overlay_font_ / 17.0);
-  const auto placed = place_labels(req, obstacles, area, std::round(2 * fs), fixed);
+  // 4 px apart: at 2 px a label beside another read as one ("C IPTC (x_C = …)").
+  const auto placed = place_labels(req, obstacles, area, std::round(4 * fs), fixed);
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   for (size_t i = 0; i < placed.size(); ++i) {
