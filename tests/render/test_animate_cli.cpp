@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -64,26 +65,35 @@ TEST(AnimateCli, PngSeriesHasOneFramePerSampleAtTheSize) {
 }
 
 TEST(AnimateCli, DefaultCycleReturnsToTheStart) {
-  // 0 -> 120 -> 0 by 2 deg: 61 + 60 frames; the last is theta = 0 again and
-  // draws exactly the first, the middle one (120 deg) differs.
+  // 0 -> 120 -> 0 by 2 deg: 61 + 60 frames; the last is theta = 0 again, the
+  // middle one (120 deg) differs from the first.
   const fs::path out = fresh("cycle");
-  const ProcessResult r =
-      run_cli("animate --view knee --size 160x120 --name 'knee_{frame:03}.png' --out " + out.string());
+  const fs::path boxes = fresh("cycle_boxes.json");
+  const ProcessResult r = run_cli("animate --view knee --size 640x360 --name 'knee_{frame:03}.png' --label-boxes " +
+                                  boxes.string() + " --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto files = listing(out);
   ASSERT_EQ(files.size(), 121u);
   EXPECT_EQ(files.front(), "knee_000.png");
   EXPECT_EQ(files.back(), "knee_120.png");
-  EXPECT_EQ(differing_pixels(bytes(out / "knee_000.png"), bytes(out / "knee_120.png")), 0);
   EXPECT_GT(differing_pixels(bytes(out / "knee_000.png"), bytes(out / "knee_060.png")), 500);
-  // Symmetric about the turn: 118 deg on the way up and on the way down (the
-  // way down shows the images of the way up, not rendered again), and that
-  // image is the one a fresh render of 118 deg draws.
-  EXPECT_EQ(differing_pixels(bytes(out / "knee_059.png"), bytes(out / "knee_061.png")), 0);
-  const fs::path single = fresh("cycle_118.png");
-  ASSERT_EQ(run_cli("render --view knee --size 160x120 --theta-deg 118 --out " + single.string()).exit_code, 0);
-  EXPECT_EQ(differing_pixels(bytes(out / "knee_061.png"), bytes(single)), 0);
-  EXPECT_GT(differing_pixels(bytes(out / "knee_060.png"), bytes(single)), 20);  // 120 deg is not 118
+  // The knee flexes, turns and extends: omega is +LegBody's on the way up, 0 at
+  // the turn and negative on the way back (the velocities reverse), so the
+  // way down is not the way up's images again.
+  std::ifstream in(boxes);
+  const auto doc = nlohmann::json::parse(in);
+  auto omega_text = [&](int frame) {
+    for (const auto& l : doc["frames"][frame]["labels"]) {
+      const std::string t = l["text"];
+      if (t.find("ω =") != std::string::npos) return t.substr(t.find("ω ="));
+    }
+    return std::string("(no omega)");
+  };
+  EXPECT_EQ(omega_text(30), "ω = 1.57 rad/s");    // 60 deg, flexing
+  EXPECT_EQ(omega_text(60), "ω = 0.00 rad/s");    // 120 deg, the turn
+  EXPECT_EQ(omega_text(90), "ω = -1.57 rad/s");   // 60 deg, extending
+  EXPECT_EQ(omega_text(120), "ω = -1.57 rad/s");  // back at 0
+  EXPECT_GT(differing_pixels(bytes(out / "knee_030.png"), bytes(out / "knee_090.png")), 0);
 }
 
 TEST(AnimateCli, MotionGivesOneFramePerSample) {
@@ -176,7 +186,7 @@ TEST(AnimateCli, BadInputExitsTwoAndWritesNothing) {
   const fs::path dir = fresh("bad");
   fs::create_directories(dir);
   const std::string out = (dir / "out").string();
-  expect_bad_input("animate --fps 0 --out " + out, {"--fps", "0", "[1, 120]"});
+  expect_bad_input("animate --fps 0 --out " + out + ".ogv", {"--fps", "0", "[1, 120]"});
   expect_bad_input("animate --view side --out " + out, {"--view", "side", "knee, ring, both"});
   expect_bad_input("animate --size 10x10 --out " + out, {"--size", "10", "[64, 8192]"});
   expect_bad_input("animate --theta-deg 0:200:5 --out " + out, {"--theta-deg", "200", "150"});

@@ -80,8 +80,14 @@ Samples sweep_samples(const std::optional<std::string>& range) {
     for (int d = 0; d <= 120; d += 2) s.theta.push_back(deg_to_rad(d));  // the flexion cycle 0 -> 120 -> 0
     for (int d = 118; d >= 0; d -= 2) s.theta.push_back(deg_to_rad(d));
   }
-  s.omega.assign(s.theta.size(), LegBody{}.omega);
-  s.clamped.assign(s.theta.size(), false);
+  // LegBody's rate in the direction of travel: negative on the way back (the knee
+  // extends, v_roll and v_slide reverse), zero where the cycle turns.
+  const size_t n = s.theta.size();
+  for (size_t i = 0; i < n; ++i) {
+    const double d = n < 2 ? 1.0 : s.theta[std::min(i + 1, n - 1)] - s.theta[i == 0 ? 0 : i - 1];
+    s.omega.push_back(d > 0 ? LegBody{}.omega : d < 0 ? -LegBody{}.omega : 0.0);
+  }
+  s.clamped.assign(n, false);
   return s;
 }
 
@@ -294,8 +300,9 @@ void write_frame_boxes(const std::vector<std::vector<state::LabelBox>>& frames, 
 
 // A state drawn again later (the way down of the default cycle repeats the
 // way up): for each frame, the frame whose image it shows (itself: render
-// it) and whether its image is kept for a repeat. Equal theta, omega and
-// caption draw the same picture; the kept images stay within kReuseBytes.
+// it) and whether its image is kept for a repeat. Equal theta, omega (where the
+// knee view draws it) and caption draw the same picture; the kept images stay
+// within kReuseBytes.
 struct FramePlan {
   std::vector<int> source;
   std::vector<bool> keep;
@@ -303,15 +310,16 @@ struct FramePlan {
 };
 constexpr size_t kReuseBytes = size_t{256} << 20;
 
-FramePlan plan_frames(const Samples& s, size_t image_bytes) {
+FramePlan plan_frames(const Samples& s, size_t image_bytes, bool omega_drawn) {
   const int n = static_cast<int>(s.theta.size());
   FramePlan f{std::vector<int>(n), std::vector<bool>(n, false), std::vector<int>(n)};
   std::map<std::tuple<double, double, std::string>, std::vector<int>> same;
-  for (int i = 0; i < n; ++i) same[{s.theta[i], s.omega[i], caption(s, i)}].push_back(i);
+  auto key = [&](int i) { return std::make_tuple(s.theta[i], omega_drawn ? s.omega[i] : 0.0, caption(s, i)); };
+  for (int i = 0; i < n; ++i) same[key(i)].push_back(i);
   size_t kept = 0;
   std::vector<size_t> next(same.size(), 0);
   for (int i = 0; i < n; ++i) {
-    const std::vector<int>& group = same[{s.theta[i], s.omega[i], caption(s, i)}];
+    const std::vector<int>& group = same[key(i)];
     f.source[i] = i;
     f.last_use[i] = i;
     if (group.front() != i && f.keep[group.front()]) {
@@ -337,8 +345,8 @@ int write_frames(const AnimateArgs& a, const AnimatePlan& p, const std::vector<R
   std::unique_ptr<FrameSink> sink =
       p.video ? FrameSink::video(out.temp().string(), static_cast<int>(std::lround(a.fps)))
               : FrameSink::pngs([dir, name = p.name](int i) { return (dir / name(i)).string(); }, frames.has_alpha());
-  const FramePlan plan =
-      plan_frames(p.samples, size_t{4} * p.size.width * p.size.height * p.style.scale * p.style.scale);
+  const FramePlan plan = plan_frames(
+      p.samples, size_t{4} * p.size.width * p.size.height * p.style.scale * p.style.scale, p.view != ViewKind::Ring);
   auto next_render = [&](int i) {
     while (i < n && plan.source[i] != i) ++i;
     return i;
