@@ -4,12 +4,12 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
-#include <QScrollArea>
 #include <QFile>
 #include <QFileInfo>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
