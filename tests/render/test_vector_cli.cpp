@@ -170,9 +170,12 @@ TEST(ImageOptions, ScaleTwoDownsampledMatchesScaleOne) {
     const auto r = run_cli(std::string("figures --only fig3 --size 800x500 --scale ") + k + " --out " + dir + "/s" + k);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  const auto r = run_cli("render --size 400x250 --scale 2 --color-by twist --out " + dir + "/scene2.png");
+  // 640 x 400: the smallest size the scene is laid out for (docs/RENDERING.md);
+  // below it the labels have so little room that a glyph's hinting at one
+  // scale can send a label to another side.
+  const auto r = run_cli("render --size 640x400 --scale 2 --color-by twist --out " + dir + "/scene2.png");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto r1 = run_cli("render --size 400x250 --color-by twist --out " + dir + "/scene1.png");
+  const auto r1 = run_cli("render --size 640x400 --color-by twist --out " + dir + "/scene1.png");
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   for (const auto& [one, two, max_mad] :
        {std::tuple{"/s1/fig3.png", "/s2/fig3.png", 12.0}, std::tuple{"/scene1.png", "/scene2.png", 16.0}}) {
