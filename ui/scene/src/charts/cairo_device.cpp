@@ -282,13 +282,64 @@ void CairoContextDevice2D::align_text(float width, float height, float p[2]) con
   }
 }
 
+namespace {
+
+bool ascii(const std::string& s) {
+  return std::all_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x80; });
+}
+
+// s without the blank lines at its end ("title\n " pads a chart title).
+std::string without_trailing_blank_lines(const std::string& s) {
+  size_t end = s.size();
+  for (;;) {
+    const size_t nl = s.rfind('\n', end == 0 ? 0 : end - 1);
+    if (nl == std::string::npos || s.find_first_not_of(" \t", nl + 1) < end) break;
+    end = nl;
+  }
+  return s.substr(0, end);
+}
+
+}  // namespace
+
+// Text outside ASCII as cairo text in the font the PNG uses (the property's
+// font file is DejaVu Sans, unicode_text.cpp, found by fontconfig by name):
+// vtkTextRenderer's StringToPath drops every glyph outside ASCII ("θ (°)"
+// drew as "()"). Its ink box, turned by the orientation, takes the top-left
+// corner of the box bb that vtkTextRenderer measured (the box of the text with
+// its padding lines, which sit below).
+bool CairoContextDevice2D::DrawUnicodeText(const std::string& text, double ox, double oy, int box_height) {
+  if (text.find('\n') != std::string::npos) return false;  // several lines: the path below
+  vtkTextProperty* t = this->TextProp;
+  const bool file = t->GetFontFamily() == VTK_FONT_FILE;  // DejaVu Sans, as the PNG: no bold or italic face
+  cairo_save(cr_);
+  cairo_select_font_face(cr_, file ? "DejaVu Sans" : t->GetFontFamilyAsString(),
+                         !file && t->GetItalic() ? CAIRO_FONT_SLANT_ITALIC : CAIRO_FONT_SLANT_NORMAL,
+                         !file && t->GetBold() ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr_, t->GetFontSize() * dpi_ / 72.0);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr_, text.c_str(), &e);
+  const double a = -t->GetOrientation() * 3.14159265358979323846 / 180.0, ca = std::cos(a), sa = std::sin(a);
+  double min_x = 1e300, min_y = 1e300;
+  for (double x : {e.x_bearing, e.x_bearing + e.width})
+    for (double y : {e.y_bearing, e.y_bearing + e.height}) {
+      min_x = std::min(min_x, ca * x - sa * y);
+      min_y = std::min(min_y, sa * x + ca * y);
+    }
+  cairo_translate(cr_, ox - min_x, oy - box_height - min_y);
+  cairo_rotate(cr_, a);  // counter-clockwise on the page
+  const double* c = t->GetColor();
+  cairo_set_source_rgba(cr_, c[0], c[1], c[2], t->GetOpacity());
+  cairo_move_to(cr_, 0, 0);
+  cairo_show_text(cr_, text.c_str());
+  cairo_restore(cr_);
+  return true;
+}
+
 void CairoContextDevice2D::DrawString(float* point, const vtkStdString& string) {
   if (!cr_ || string.empty()) return;
   vtkTextRenderer* tren = vtkTextRenderer::GetInstance();
   int bb[4];
   if (!tren || !tren->GetBoundingBox(this->TextProp, string, bb, dpi_) || bb[1] < bb[0]) return;
-  vtkNew<vtkPath> path;
-  if (!tren->StringToPath(this->TextProp, string, path, dpi_)) return;
   // As the OpenGL device: the text image (the box bb, 1 px larger) has its
   // lower-left corner at the aligned, pixel-snapped anchor.
   const float xs = static_cast<float>(m_[0]), ys = static_cast<float>(m_[4]);
@@ -296,6 +347,9 @@ void CairoContextDevice2D::DrawString(float* point, const vtkStdString& string) 
   align_text(static_cast<float>(bb[1] - bb[0] + 1) / xs, static_cast<float>(bb[3] - bb[2] + 1) / ys, p);
   double ox, oy;
   map(p[0], p[1], ox, oy);  // device position of the box's lower-left corner
+  if (!ascii(string) && DrawUnicodeText(without_trailing_blank_lines(string), ox, oy, bb[3] - bb[2] + 1)) return;
+  vtkNew<vtkPath> path;
+  if (!tren->StringToPath(this->TextProp, string, path, dpi_)) return;
   auto* pts = vtkFloatArray::SafeDownCast(path->GetPoints()->GetData());
   vtkIntArray* codes = path->GetCodes();
   if (!pts || !codes) return;
