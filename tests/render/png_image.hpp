@@ -39,6 +39,14 @@ int count_pixels(const Image& im, int x0, int y0, int x1, int y1, Pred pred) {
   return n;
 }
 
+// Pixels of both ends of the blue-to-red colour scale (a field drawn over its range).
+inline int red_pixels(const Image& im) {
+  return count_pixels(im, 0, 0, im.width, im.height, [](auto c) { return c[0] > 150 && c[2] < 80; });
+}
+inline int blue_pixels(const Image& im) {
+  return count_pixels(im, 0, 0, im.width, im.height, [](auto c) { return c[2] > 150 && c[0] < 80; });
+}
+
 // A directory under the build tree for images the tests keep (KNEERING_TEST_OUT).
 std::string test_output_dir(const std::string& sub);
 

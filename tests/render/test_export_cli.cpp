@@ -219,10 +219,8 @@ TEST(ExportCli, VtpReadBackRendersColouredByVonMises) {
   const Image im = decode_png(png);
   ASSERT_EQ(im.width, 1200);
   // Both ends of the colour scale are drawn (the bar, and the ring from the feet to the middle).
-  const int red = count_pixels(im, 0, 0, im.width, im.height, [](auto c) { return c[0] > 150 && c[2] < 80; });
-  const int blue = count_pixels(im, 0, 0, im.width, im.height, [](auto c) { return c[2] > 150 && c[0] < 80; });
-  EXPECT_GT(red, 200) << path;
-  EXPECT_GT(blue, 200) << path;
+  EXPECT_GT(red_pixels(im), 200) << path;
+  EXPECT_GT(blue_pixels(im), 200) << path;
 }
 
 }  // namespace

@@ -102,10 +102,8 @@ TEST(FeaVtu, ReadBackByVtkAndRenderedColouredByVonMises) {
   const std::string path = dir + "/fea_vtu_vonmises_theta90.png";
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
   const Image im = decode_png(png);
-  const int red = count_pixels(im, 0, 0, im.width, im.height, [](auto c) { return c[0] > 150 && c[2] < 80; });
-  const int blue = count_pixels(im, 0, 0, im.width, im.height, [](auto c) { return c[2] > 150 && c[0] < 80; });
-  EXPECT_GT(red, 200) << path;
-  EXPECT_GT(blue, 200) << path;
+  EXPECT_GT(red_pixels(im), 200) << path;
+  EXPECT_GT(blue_pixels(im), 200) << path;
 }
 
 }  // namespace
