@@ -82,6 +82,9 @@ TEST(CliOptions, OptionsACommandLeavesUnusedAreRefused) {
   const fs::path dir = fresh("audit");
   const std::string png = (dir / "x.png").string(), frames = (dir / "frames").string();
   const std::string stl = (dir / "r.stl").string(), vtp = (dir / "r.vtp").string();
+  // In a directory that exists: report checks --out before its options.
+  const fs::path report = fs::temp_directory_path() / "kneering_audit_report.pdf";
+  fs::remove(report);
   struct Row {
     std::string args;
     std::vector<std::string> named;
@@ -120,6 +123,7 @@ TEST(CliOptions, OptionsACommandLeavesUnusedAreRefused) {
       {"export --format stl --yield-mpa 900 --out " + stl, {"--yield-mpa", "export"}},
       {"export --format stl --coordinate knee_angle_r --out " + stl, {"--coordinate", "--motion"}},
       {"report --coordinate knee_angle_r --out " + (dir / "r.pdf").string(), {"--coordinate", "--motion"}},
+      {"report --theta-deg 0:30:30 --r1-mm 20 --out " + report.string(), {"--r1-mm", "report"}},
       {"fea --theta-deg 60 --knee pin --offsets none", {"--offsets", "fea"}},
       {"render --yield-mpa 900 --out " + png, {"--yield-mpa", "render"}},
       {"animate --view knee --camera top --theta-deg 0:10:5 --out " + frames, {"--camera", "--view knee"}},
@@ -129,6 +133,7 @@ TEST(CliOptions, OptionsACommandLeavesUnusedAreRefused) {
   };
   for (const Row& r : rows) expect_bad_input(r.args, r.named);
   EXPECT_FALSE(fs::exists(dir)) << "a refused command wrote nothing";
+  EXPECT_FALSE(fs::exists(report));
 }
 
 // What the audit must not refuse: the combinations that use the option.
@@ -143,6 +148,12 @@ TEST(CliOptions, OptionsThatAreUsedStayAccepted) {
     const auto r = run_cli(args);
     EXPECT_EQ(r.exit_code, 0) << args << ": " << r.err;
   }
+  // The report's knee view draws Model 3 with r_min and x0 (assess, which draws nothing, is not given them).
+  const fs::path pdf = fresh("used") / "r.pdf";
+  fs::create_directories(pdf.parent_path());
+  const auto r = run_cli("report --theta-deg 0:30:30 --knee bio --r-min-mm 20 --x0-mm 20 --out " + pdf.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(pdf));
 }
 
 }  // namespace

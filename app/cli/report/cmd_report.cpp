@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "assess_table.hpp"
+#include "explore_slurm.hpp"  // without_options
 #include "headless_render.hpp"
 #include "kneering/common/errors.hpp"
 #include "kneering/common/units.hpp"
@@ -20,6 +21,7 @@
 #include "report_commands.hpp"
 #include "report_pages.hpp"
 #include "report_session.hpp"
+#include "unused_options.hpp"
 #include "view_render.hpp"
 
 #ifndef KNEERING_VERSION
@@ -142,8 +144,13 @@ int run_report(const ReportArgs& a, const std::vector<std::string>& forwarded) {
   add_ring_options(&opts, ro);
   opts.allow_extras();
   parse_args(opts, forwarded);
+  // The knee view draws the pin and Model 3: r_min and x0 are the report's own
+  // (assess, which draws nothing, refuses them); Model 1's circles are unused.
+  refuse_given(opts, {"--r1-mm", "--r2-mm"},
+               "is a circle of Model 1, which the report's knee view (pin joint and Model 3) does not draw");
+  const std::vector<std::string> assess_forwarded = without_options(forwarded, {"--r-min-mm", "--x0-mm"}, {});
 
-  const auto [code, json] = run_assess_json(forwarded);  // validates everything first (exit 2)
+  const auto [code, json] = run_assess_json(assess_forwarded);  // validates everything first (exit 2)
   if (code != kExitOk) return code;
   ReportInput in;
   in.assess = nlohmann::ordered_json::parse(json);
@@ -164,7 +171,7 @@ int run_report(const ReportArgs& a, const std::vector<std::string>& forwarded) {
   report_args.insert(report_args.end(), {"--out", a.out});
   in.report_command = command_line(report_args);
   std::vector<std::string> assess_args{"assess"};
-  assess_args.insert(assess_args.end(), forwarded.begin(), forwarded.end());
+  assess_args.insert(assess_args.end(), assess_forwarded.begin(), assess_forwarded.end());
   assess_args.insert(assess_args.end(), {"--format", "json"});
   in.assess_command = command_line(assess_args);
   const ReportSession session = report_session(ro, ao);
