@@ -50,6 +50,7 @@ set(CLI_DRAW_SOURCES
   draw/view_options.cpp
   draw/cmd_animate.cpp
   draw/frame_sink.cpp
+  draw/pixel_region.cpp
   draw/theora_writer.cpp
   draw/gait_draw.cpp
   draw/osmesa_context.cpp

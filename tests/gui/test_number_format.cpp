@@ -3,6 +3,7 @@
 // the exponent form, no negative zero), not from a run of the code.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "kneering/state/number_format.hpp"
@@ -71,10 +72,19 @@ TEST(NumberFormat, WrapKeepsLinesShortAndWordsWhole) {
   int n = 0;
   while (std::getline(lines, line)) {
     ++n;
-    if (line.rfind("a_very", 0) != 0) EXPECT_LE(line.size(), 60u) << line;  // ASCII text: bytes = characters
+    if (line.rfind("a_very", 0) != 0) {
+      EXPECT_LE(line.size(), 60u) << line;  // ASCII text: bytes = characters
+    }
     joined += (joined.empty() ? "" : " ") + line;
   }
   EXPECT_GE(n, 3);
   EXPECT_EQ(joined, text);  // nothing lost, only spaces became line breaks
   EXPECT_EQ(wrap_lines("one\ntwo", 60), "one\ntwo");
+}
+
+TEST(NumberFormat, ZeroBelowHidesOnlyNoise) {
+  EXPECT_EQ(zero_below(-3.473e-17, kTwistNoise), 0.0);
+  EXPECT_FALSE(std::signbit(zero_below(-1e-12, kTwistNoise)));  // +0: no "-0"
+  EXPECT_EQ(zero_below(2e-9, kTwistNoise), 2e-9);
+  EXPECT_EQ(zero_below(-0.0085, kTwistNoise), -0.0085);
 }

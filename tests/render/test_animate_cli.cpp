@@ -96,6 +96,61 @@ TEST(AnimateCli, DefaultCycleReturnsToTheStart) {
   EXPECT_GT(differing_pixels(bytes(out / "knee_030.png"), bytes(out / "knee_090.png")), 0);
 }
 
+// The way back of the default cycle reuses the way up's ring half (--view both:
+// only the knee view, whose omega reverses, is drawn again) or whole frame
+// (--view ring). Against --draw-every-frame, which renders every frame in full:
+// - the ring half is equal pixel for pixel outside the solver line, which
+//   reports each solve's own iterations and time;
+// - the knee half may differ only where coincident lines meet (their order
+//   at equal depth follows the GL state the ring's renderer left): under 0.1 %.
+TEST(AnimateCli, TheWayBackShowsWhatAFullDrawShows) {
+  for (const std::string view : {"both", "ring"}) {
+    SCOPED_TRACE(view);
+    std::array<fs::path, 2> out{fresh("reuse_" + view), fresh("full_" + view)};
+    std::array<fs::path, 2> json{fresh("reuse_" + view + ".json"), fresh("full_" + view + ".json")};
+    for (int k = 0; k < 2; ++k) {
+      const ProcessResult r = run_cli("animate --view " + view + " --size 640x360 --label-boxes " + json[k].string() +
+                                      (k == 1 ? " --draw-every-frame" : "") + " --out " + out[k].string());
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+    }
+    std::array<nlohmann::json, 2> boxes;
+    for (int k = 0; k < 2; ++k) boxes[k] = nlohmann::json::parse(std::ifstream(json[k]));
+    const int ring_w = view == "both" ? 320 : 640;
+    long knee_worst = 0;
+    for (int i = 0; i < 121; ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%04d.png", i);
+      const Image a = read_png((out[0] / name).string()), b = read_png((out[1] / name).string());
+      ASSERT_EQ(a.width, 640) << name;
+      ASSERT_EQ(b.width, 640) << name;
+      // The solver lines' boxes (top-left origin) in either run, 2 px around.
+      std::vector<std::array<int, 4>> solver;
+      for (const auto& doc : boxes)
+        for (const auto& l : doc["frames"][i]["labels"])
+          if (l["text"].get<std::string>().rfind("solver:", 0) == 0)
+            solver.push_back(
+                {int(l["x"]) - 2, int(l["y"]) - 2, int(l["x"]) + int(l["w"]) + 2, int(l["y"]) + int(l["h"]) + 2});
+      ASSERT_EQ(solver.size(), 2u) << name;
+      long ring_diff = 0, knee_diff = 0;
+      for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+          if (a.rgb(x, y) == b.rgb(x, y)) continue;
+          const int top = a.height - 1 - y;
+          const bool in_solver = std::any_of(solver.begin(), solver.end(), [&](const auto& s) {
+            return x >= s[0] && x < s[2] && top >= s[1] && top < s[3];
+          });
+          if (x >= ring_w)
+            ++knee_diff;
+          else if (!in_solver)
+            ++ring_diff;
+        }
+      EXPECT_EQ(ring_diff, 0) << name;
+      knee_worst = std::max(knee_worst, knee_diff);
+    }
+    EXPECT_LT(knee_worst, (640 - ring_w) * 360 / 1000 + 1);
+  }
+}
+
 TEST(AnimateCli, MotionGivesOneFramePerSample) {
   const fs::path dir = fresh("motion");
   fs::create_directories(dir);

@@ -83,5 +83,33 @@ TEST(OverlayLayout, CalfFootLabelClearsTheColourBarInNarrowViews) {
   EXPECT_EQ(checked, 12);
 }
 
+// The overlay's twist readout and solver line, as a person reads them: the
+// solver's noise at theta = 0 (|M_t R/(E I33)| ~ 1e-17 after a warm start)
+// is +0, never "-1.192e-12 N·mm"; a twist just above 1e-9 is still shown;
+// a start guess that already met the tolerance says so, not "0 iterations".
+TEST(OverlayLayout, SolverNoiseInTheTwistReadsAsZero) {
+  const RingDesign design;
+  const RingSolution solved = RingModel(design).solve(0.0);
+  ASSERT_TRUE(solved.summary.IsSolutionUsable());
+  auto overlay_text = [&](double mt_norm, int iterations, const std::string& starts) {
+    RingSolution r = solved;
+    r.Mt_norm = mt_norm;
+    r.Mt = mt_norm * 1e-3;  // any scale: the readout keys on the normalized twist
+    r.summary.iterations = iterations;
+    cli::OffscreenWindow win(1280, 720);
+    Scene scene;
+    scene.update({design, r, KneeModel::Pin, 0.0, ""}, SceneOptions{});
+    win.window()->AddRenderer(scene.renderer());
+    win.window()->Render();
+    for (const state::LabelBox& b : scene.label_boxes())
+      if (b.text.rfind(starts, 0) == 0) return b.text;
+    return std::string("(no line starting '" + starts + "')");
+  };
+  EXPECT_EQ(overlay_text(-3.473e-17, 3, "M_t"), "M_t = +0 N·mm   (M_t R / E I33 = +0)");
+  EXPECT_EQ(overlay_text(4e-9, 3, "M_t"), "M_t = +4e-09 N·mm   (M_t R / E I33 = +4e-09)");
+  EXPECT_EQ(overlay_text(1e-3, 0, "solver").rfind("solver: converged at the start guess, residual ", 0), 0u);
+  EXPECT_EQ(overlay_text(1e-3, 1, "solver").rfind("solver: converged in 1 iteration, residual ", 0), 0u);
+}
+
 }  // namespace
 }  // namespace kneering::scene

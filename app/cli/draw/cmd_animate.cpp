@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -56,6 +57,7 @@ struct AnimateArgs {
   std::optional<std::string> knee_models;
   std::string name = "frame_{frame:04}.png";
   std::optional<std::string> label_boxes;  // --label-boxes FILE.json: every frame's texts
+  bool draw_every_frame = false;           // no reuse of repeated states (for checking it)
   ImageCliOptions image;                   // --background, --scale
   RingCliOptions ring;
 };
@@ -287,6 +289,14 @@ FrameState frame_state(const AnimatePlan& p, const std::vector<RingSolution>& ri
   return st;
 }
 
+// Two solves of one theta on the same branch: their shooting unknowns and X_e
+// agree far inside the display's precision (converged residuals ~1e-12).
+bool same_solution(const RingSolution& a, const RingSolution& b) {
+  if (a.unknowns.size() != b.unknowns.size()) return false;
+  const double scale = 1 + a.unknowns.lpNorm<Eigen::Infinity>();
+  return (a.unknowns - b.unknowns).lpNorm<Eigen::Infinity>() <= 1e-7 * scale && std::abs(a.Xe - b.Xe) <= 1e-9;
+}
+
 // {"frames": [{"frame": i, "labels": [...]}, ...]}: label_boxes_json per frame.
 void write_frame_boxes(const std::vector<std::vector<state::LabelBox>>& frames, const std::string& path) {
   nlohmann::ordered_json doc = {{"frames", nlohmann::ordered_json::array()}};
@@ -300,42 +310,68 @@ void write_frame_boxes(const std::vector<std::vector<state::LabelBox>>& frames, 
 
 // A state drawn again later (the way down of the default cycle repeats the
 // way up): for each frame, the frame whose image it shows (itself: render
-// it) and whether its image is kept for a repeat. Equal theta, omega (where the
-// knee view draws it) and caption draw the same picture; the kept images stay
-// within kReuseBytes.
+// it), for --view both the frame whose ring half it shows (the knee view
+// draws omega, which reverses on the way down; the ring does not), and
+// whether its image is kept for a repeat. Equal theta, omega (where the knee
+// view draws it) and caption draw the same picture; the ring half is reused
+// only where the two solves agree (ring_agrees: the same branch). The kept
+// images stay within budget bytes (kReuseBytes; 0: --draw-every-frame).
 struct FramePlan {
   std::vector<int> source;
-  std::vector<bool> keep;
-  std::vector<int> last_use;  // the last frame showing frame k's image
+  std::vector<int> ring_source;
+  std::vector<bool> keep, whole_reused, ring_reused;
+  std::vector<int> last_use;  // the last frame showing frame k's image, or its ring half
 };
 constexpr size_t kReuseBytes = size_t{256} << 20;
 
-FramePlan plan_frames(const Samples& s, size_t image_bytes, bool omega_drawn) {
+FramePlan plan_frames(const Samples& s, size_t image_bytes, size_t budget, ViewKind view,
+                      const std::function<bool(int, int)>& ring_agrees) {
   const int n = static_cast<int>(s.theta.size());
-  FramePlan f{std::vector<int>(n), std::vector<bool>(n, false), std::vector<int>(n)};
-  std::map<std::tuple<double, double, std::string>, std::vector<int>> same;
-  auto key = [&](int i) { return std::make_tuple(s.theta[i], omega_drawn ? s.omega[i] : 0.0, caption(s, i)); };
-  for (int i = 0; i < n; ++i) same[key(i)].push_back(i);
-  size_t kept = 0;
-  std::vector<size_t> next(same.size(), 0);
+  FramePlan f{std::vector<int>(n),         std::vector<int>(n),         std::vector<bool>(n, false),
+              std::vector<bool>(n, false), std::vector<bool>(n, false), std::vector<int>(n)};
+  using Key = std::tuple<double, double, std::string>;
+  const bool omega_drawn = view != ViewKind::Ring, halves = view == ViewKind::Both;
+  auto whole = [&](int i) { return Key{s.theta[i], omega_drawn ? s.omega[i] : 0.0, caption(s, i)}; };
+  auto ring_half = [&](int i) { return Key{s.theta[i], 0.0, caption(s, i)}; };
+  std::map<Key, std::vector<int>> same, same_ring;
   for (int i = 0; i < n; ++i) {
-    const std::vector<int>& group = same[key(i)];
-    f.source[i] = i;
-    f.last_use[i] = i;
+    same[whole(i)].push_back(i);
+    if (halves) same_ring[ring_half(i)].push_back(i);
+  }
+  size_t kept = 0;
+  std::multimap<int, int> release;  // last possible use -> kept frame
+  for (int i = 0; i < n; ++i) {
+    const std::vector<int>& group = same[whole(i)];
+    const std::vector<int>* ring_group = halves ? &same_ring[ring_half(i)] : nullptr;
+    f.source[i] = f.ring_source[i] = f.last_use[i] = i;
     if (group.front() != i && f.keep[group.front()]) {
-      f.source[i] = group.front();
+      f.source[i] = f.ring_source[i] = group.front();
       f.last_use[group.front()] = i;
-      if (i == group.back()) kept -= image_bytes;
-    } else if (group.front() == i && group.size() > 1 && kept + image_bytes <= kReuseBytes) {
-      f.keep[i] = true;
-      kept += image_bytes;
+      f.whole_reused[group.front()] = true;
+    } else if (ring_group && ring_group->front() != i && f.keep[ring_group->front()] &&
+               ring_agrees(ring_group->front(), i)) {
+      f.ring_source[i] = ring_group->front();
+      f.last_use[ring_group->front()] = i;
+      f.ring_reused[ring_group->front()] = true;
+    } else {
+      const int last = std::max(group.back(), ring_group ? ring_group->back() : i);
+      if (group.front() == i && last > i && kept + image_bytes <= budget) {
+        f.keep[i] = true;
+        kept += image_bytes;
+        release.emplace(last, i);
+      }
+    }
+    for (auto r = release.begin(); r != release.end() && r->first <= i;) {
+      kept -= image_bytes;
+      r = release.erase(r);
     }
   }
   return f;
 }
 
 // Renders every frame that is not a repeat and hands it to the encoder
-// thread (FrameSink), which writes it while the next one renders.
+// thread (FrameSink), which writes it while the next one renders. A frame
+// whose ring half repeats draws only the knee view.
 int write_frames(const AnimateArgs& a, const AnimatePlan& p, const std::vector<RingSolution>& ring) {
   const int n = static_cast<int>(p.samples.theta.size());
   PendingOutput out(a.out, p.video);
@@ -345,34 +381,55 @@ int write_frames(const AnimateArgs& a, const AnimatePlan& p, const std::vector<R
   std::unique_ptr<FrameSink> sink =
       p.video ? FrameSink::video(out.temp().string(), static_cast<int>(std::lround(a.fps)))
               : FrameSink::pngs([dir, name = p.name](int i) { return (dir / name(i)).string(); }, frames.has_alpha());
+  const size_t image_bytes = size_t{4} * p.size.width * p.size.height * p.style.scale * p.style.scale;
   const FramePlan plan = plan_frames(
-      p.samples, size_t{4} * p.size.width * p.size.height * p.style.scale * p.style.scale, p.view != ViewKind::Ring);
+      p.samples, image_bytes, a.draw_every_frame ? 0 : kReuseBytes, p.view,
+      [&](int j, int i) { return same_solution(ring[static_cast<size_t>(j)], ring[static_cast<size_t>(i)]); });
   auto next_render = [&](int i) {
     while (i < n && plan.source[i] != i) ++i;
     return i;
   };
+  auto prepare = [&](int i) {
+    if (i < n) frames.prepare(frame_state(p, ring, i), plan.ring_source[i] == i);
+  };
   std::vector<std::vector<state::LabelBox>> boxes;
-  std::map<int, vtkSmartPointer<vtkImageData>> kept;
-  if (next_render(0) < n) frames.prepare(frame_state(p, ring, next_render(0)));
+  // Packed (pixel_region.hpp): kept images would be fresh memory, whose page faults cost more than packing.
+  std::map<int, PixelRegion> kept, kept_ring;  // whole frames and ring halves shown again
+  auto release = [&](int k, int i) {
+    if (k != i && plan.last_use[k] == i) kept.erase(k), kept_ring.erase(k);
+  };
+  prepare(next_render(0));
   for (int i = 0; i < n; ++i) {
     if (g_stop) {
       sink.reset();
       std::cerr << "kneering-cli animate: interrupted at frame " << i << "/" << n << "; nothing written\n";
       return kExitInterrupted;
     }
-    const int src = plan.source[i];
+    const int src = plan.source[i], ring_src = plan.ring_source[i];
     if (src != i) {  // a repeat: the earlier frame's image and texts
-      sink->push(kept.at(src), i);
+      sink->push(frames.unpack(kept.at(src)), i);
       if (a.label_boxes) boxes.push_back(boxes[static_cast<size_t>(src)]);
-      if (plan.last_use[src] == i) kept.erase(src);
+      release(src, i);
       progress("frame", i + 1, n);
       continue;
     }
-    frames.draw();
-    if (a.label_boxes) boxes.push_back(frames.label_boxes());
-    if (next_render(i + 1) < n) frames.prepare(frame_state(p, ring, next_render(i + 1)));  // while i is rasterized
-    vtkSmartPointer<vtkImageData> image = frames.image();
-    if (plan.keep[i]) kept[i] = image;
+    const bool with_ring = ring_src == i;
+    frames.draw(with_ring);
+    if (a.label_boxes) {
+      std::vector<state::LabelBox> b;
+      if (!with_ring)
+        for (const state::LabelBox& l : boxes[static_cast<size_t>(ring_src)])
+          if (l.layer != state::LabelLayer::Knee) b.push_back(l);
+      for (const state::LabelBox& l : frames.label_boxes(with_ring)) b.push_back(l);
+      boxes.push_back(std::move(b));
+    }
+    prepare(next_render(i + 1));  // while i is rasterized
+    vtkSmartPointer<vtkImageData> image = frames.image(with_ring ? nullptr : &kept_ring.at(ring_src));
+    if (plan.keep[i] && plan.last_use[i] > i) {
+      if (plan.whole_reused[i]) kept.emplace(i, frames.pack(image, false));
+      if (plan.ring_reused[i]) kept_ring.emplace(i, frames.pack(image, true));
+    }
+    release(ring_src, i);
     sink->push(image, i);
     progress("frame", i + 1, n);
   }
@@ -430,6 +487,8 @@ Command register_animate(CLI::App& app) {
   sub->add_option(
       "--label-boxes", args->label_boxes,
       "also write every text drawn, per frame: {\"frames\": [{\"frame\", \"labels\"}]} (docs/RENDERING.md)");
+  sub->add_flag("--draw-every-frame", args->draw_every_frame,
+                "render every frame in full, not reusing the image (or ring half) of an equal earlier state");
   add_image_options(sub, args->image, false);
   add_ring_options(sub, *&args->ring);
   return {sub, [args, sub] {

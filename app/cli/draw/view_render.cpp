@@ -8,6 +8,7 @@
 
 #include <cstring>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "kneering/common/errors.hpp"
@@ -90,11 +91,16 @@ void FrameRenderer::render(const FrameState& state) {
   draw();
 }
 
-void FrameRenderer::draw() { impl_->win.window()->Render(); }
-
-void FrameRenderer::prepare(const FrameState& state) {
+void FrameRenderer::draw(bool ring) {
   Impl& im = *impl_;
-  if (im.ring) {
+  if (im.ring && !ring) im.ring->renderer()->DrawOff();  // its viewport keeps stale pixels, replaced in image()
+  im.win.window()->Render();
+  if (im.ring) im.ring->renderer()->DrawOn();
+}
+
+void FrameRenderer::prepare(const FrameState& state, bool ring) {
+  Impl& im = *impl_;
+  if (im.ring && ring) {
     im.ring->update(state.ring, im.ring_options);
     if (im.style.background == Background::Dark) im.ring->set_dark_background(true);
     if (!im.camera_placed) {
@@ -117,34 +123,55 @@ std::vector<unsigned char> FrameRenderer::png() {
   return impl_->win.render_png(0, impl_->style.background == Background::Transparent);
 }
 
-std::vector<state::LabelBox> FrameRenderer::label_boxes() const {
+std::vector<state::LabelBox> FrameRenderer::label_boxes(bool with_ring) const {
   std::vector<state::LabelBox> out;
-  if (impl_->ring) out = impl_->ring->label_boxes();
+  if (impl_->ring && with_ring) out = impl_->ring->label_boxes();
   if (impl_->knee)
     for (const state::LabelBox& b : impl_->knee->label_boxes()) out.push_back(b);
   return out;
 }
 
-vtkSmartPointer<vtkImageData> FrameRenderer::image() {
+vtkSmartPointer<vtkImageData> FrameRenderer::image(const PixelRegion* ring_from) {
   Impl& im = *impl_;
+  vtkSmartPointer<vtkImageData> out;
   if (im.style.background != Background::Transparent) {
     // The context's own buffer, which VTK's frame blit filled: one copy into
     // a pooled image, instead of glReadPixels' conversion to RGB and a fresh
     // image (a third of the main thread's time, docs/RENDERING.md).
     im.win.finish();
-    vtkSmartPointer<vtkImageData> out = im.free_image();
+    out = im.free_image();
     std::memcpy(out->GetScalarPointer(), im.win.pixels(), static_cast<size_t>(im.width) * im.height * 4);
-    out->Modified();
-    return out;
+  } else {
+    // Transparent: the renderers' alpha through VTK's read-back.
+    auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+    grab->SetInput(im.win.window());
+    grab->SetInputBufferTypeToRGBA();
+    grab->ReadFrontBufferOff();
+    grab->ShouldRerenderOff();
+    grab->Update();
+    out = grab->GetOutput();
   }
-  // Transparent: the renderers' alpha through VTK's read-back.
-  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(im.win.window());
-  grab->SetInputBufferTypeToRGBA();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  vtkSmartPointer<vtkImageData> out = grab->GetOutput();
+  if (ring_from) ring_from->unpack_into(static_cast<unsigned char*>(out->GetScalarPointer()), im.width);
+  out->Modified();
+  return out;
+}
+
+PixelRegion FrameRenderer::pack(vtkImageData* frame, bool ring_only) {
+  Impl& im = *impl_;
+  int dims[3];
+  frame->GetDimensions(dims);
+  if ((ring_only && !im.ring) || dims[0] != im.width || dims[1] != im.height ||
+      frame->GetNumberOfScalarComponents() != 4)
+    throw std::logic_error("FrameRenderer::pack: not a frame of this renderer");
+  int w = im.width, h = im.height, x0 = 0, y0 = 0;
+  if (ring_only) im.ring->renderer()->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);  // as VTK rounds the viewport
+  return {static_cast<const unsigned char*>(frame->GetScalarPointer()), im.width, x0, y0, w, h};
+}
+
+vtkSmartPointer<vtkImageData> FrameRenderer::unpack(const PixelRegion& frame) {
+  vtkSmartPointer<vtkImageData> out = impl_->free_image();
+  frame.unpack_into(static_cast<unsigned char*>(out->GetScalarPointer()), impl_->width);
+  out->Modified();
   return out;
 }
 

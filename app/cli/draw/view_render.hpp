@@ -11,6 +11,7 @@
 #include "headless_render.hpp"  // ImageSize, ImageStyle
 #include "kneering/scene/knee_view.hpp"
 #include "kneering/scene/scene.hpp"
+#include "pixel_region.hpp"
 
 class vtkImageData;
 class vtkRenderWindow;
@@ -44,15 +45,24 @@ class FrameRenderer {
   // The two halves: prepare() changes only VTK's objects on the CPU (no GL
   // call), so an animation prepares frame i + 1 while llvmpipe's threads
   // still rasterize frame i, before image() waits for them.
-  void prepare(const FrameState& state);
-  void draw();
-  // Every text drawn in the last frame (the ring's and the knee view's), in
-  // pixels of the image, top-left origin (--label-boxes).
-  std::vector<state::LabelBox> label_boxes() const;
+  // With ring = false (--view both) the ring scene is neither updated nor
+  // drawn: its half of the image comes from an earlier frame (image()).
+  void prepare(const FrameState& state, bool ring = true);
+  void draw(bool ring = true);
+  // Every text drawn in the last frame (the ring's, unless with_ring is false,
+  // and the knee view's), in pixels of the image, top-left origin (--label-boxes).
+  std::vector<state::LabelBox> label_boxes(bool with_ring = true) const;
   // The last rendered frame as an RGBA image of its own, for encoding on
   // another thread; its alpha is meaningful only for a transparent
   // background (has_alpha()). Images are reused once the caller releases them.
-  vtkSmartPointer<vtkImageData> image();
+  // ring_from: an earlier frame's ring half (ring_pixels) that replaces this
+  // one's, after draw(false).
+  vtkSmartPointer<vtkImageData> image(const PixelRegion* ring_from = nullptr);
+  // A frame image() returned, packed to be shown again: the ring viewport's
+  // pixels (--view both; image(&ring) puts them back) or the whole frame.
+  PixelRegion pack(vtkImageData* frame, bool ring_only);
+  // A whole packed frame as an image of its own (pooled, as image()).
+  vtkSmartPointer<vtkImageData> unpack(const PixelRegion& frame);
   bool has_alpha() const;
   // The last rendered frame as PNG bytes.
   std::vector<unsigned char> png();

@@ -100,7 +100,7 @@ void MainWindow::update_busy() {
   const bool waiting = worker_->busy() || (last_result_ && last_result_->id < last_request_);
   const bool show = waiting && busy_clock_.elapsed() > kBusyAfterMs;
   if (show) {
-    busy_label_->setText(tr("solving… %1 s").arg(busy_clock_.elapsed() / 1000.0, 0, 'f', 1));
+    busy_label_->setText(tr("solving… %1 s").arg(static_cast<double>(busy_clock_.elapsed()) / 1000.0, 0, 'f', 1));
     if (!readouts_->graphicsEffect()) {
       auto* dim = new QGraphicsOpacityEffect;
       dim->setOpacity(kDimmedOpacity);

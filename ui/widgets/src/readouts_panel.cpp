@@ -143,8 +143,9 @@ void ReadoutsPanel::show_result(const SolveResult& r) {
   set("Xe", fixed(m_to_mm(s.Xe), 4) + " mm");
   set("Ye", fixed(m_to_mm(s.Ye), 4) + " mm");
   set("Ze", fixed(m_to_mm(s.Ze), 4) + " mm");
-  set("Mt", fixed(s.Mt * 1e3, 3) + " N·mm");
-  set("Mt_norm", num(s.Mt_norm));
+  const bool no_twist = state::zero_below(s.Mt_norm, state::kTwistNoise) == 0;
+  set("Mt", fixed(no_twist ? 0.0 : s.Mt * 1e3, 3) + " N·mm");
+  set("Mt_norm", num(no_twist ? 0.0 : s.Mt_norm));
   set("nL", vec(s.force_L, 1.0, 3) + " N");
   set("mL", vec(s.moment_L, 1e3, 2) + " N·mm");
   set("f_n_free", fixed(r.without_ring.f_n, 3) + " N");

@@ -14,6 +14,7 @@
 
 #include "kneering/common/units.hpp"
 #include "kneering/knee/knee_kinematics.hpp"
+#include "kneering/state/number_format.hpp"
 #include "layers.hpp"
 #include "scene_labels.hpp"
 #include "unicode_text.hpp"
@@ -94,6 +95,7 @@ std::vector<OverlayLine> overlay_lines(const SceneInput& in, const SceneOptions&
       (in.knee_model == KneeModel::RollingSliding ? m_to_mm(model3_h(in.theta, d.knee_geometry.a)) : 0.0);
   // No "-0.000": a value that rounds to zero is shown as +0.
   auto nz = [](double v, int decimals) { return std::abs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v; };
+  const bool no_twist = state::zero_below(r.Mt_norm, state::kTwistNoise) == 0;  // solver noise: +0
   // In reading order; the priority (0 kept longest) decides what a small view drops.
   return {
       {unicode_label(fmt("theta = %.1f deg", rad_to_deg(in.theta))), 0},
@@ -110,7 +112,9 @@ std::vector<OverlayLine> overlay_lines(const SceneInput& in, const SceneOptions&
       {fmt("X_e = %+.4f mm   Y_e = %+.3f mm   Z_e = %+.3f mm", nz(m_to_mm(r.Xe), 4), nz(m_to_mm(r.Ye), 3),
            nz(m_to_mm(r.Ze), 3)),
        1},
-      {unicode_label(fmt("M_t = %+.5g N mm   (M_t R / E I33 = %+.4g)", r.Mt * 1e3, r.Mt_norm)), 2},
+      {unicode_label(
+           fmt("M_t = %+.5g N mm   (M_t R / E I33 = %+.4g)", no_twist ? 0.0 : r.Mt * 1e3, no_twist ? 0.0 : r.Mt_norm)),
+       2},
       {"solver: " + (in.status.empty() ? solver_line(r.summary) : in.status), 3},
       {"axes: X flexion axis, Y femur (e1), Z gravity (e2); knee plane at X = R", 8},
   };
@@ -122,11 +126,14 @@ namespace kneering::scene {
 
 std::string solver_line(const ShootingSummary& s) {
   if (s.termination != Termination::Converged) return s.BriefReport();
-  char buf[160];
+  // 0 iterations: the start (a cached state or the sweep's prediction) already met the tolerance.
+  const std::string how = s.iterations == 0   ? std::string("converged at the start guess")
+                          : s.iterations == 1 ? std::string("converged in 1 iteration")
+                                              : "converged in " + std::to_string(s.iterations) + " iterations";
   const double ms = s.wall_time_s * 1e3;
-  std::snprintf(buf, sizeof buf, "converged in %d iteration%s, residual %.1e, %.*f ms", s.iterations,
-                s.iterations == 1 ? "" : "s", s.residual, ms < 10 ? 1 : 0, ms);
-  return buf;
+  char time[32];
+  std::snprintf(time, sizeof time, "%.*f ms", ms < 10 ? 1 : 0, ms);  // ASCII: no "µs"
+  return how + ", residual " + state::format_residual(s.residual) + ", " + time;
 }
 
 }  // namespace kneering::scene

@@ -14,6 +14,13 @@ std::string format_fixed(double v, int decimals);
 // "0". Trailing zeros are kept: they say how precise the number is. Not finite: "∞", "−∞", "nan".
 std::string format_sig(double v, int sig);
 
+// v, or 0 where |v| < resolution: solver noise (a twisting moment of 1e-12
+// N·mm at theta = 0) is shown as the zero it is, not as "-1.192e-12".
+inline double zero_below(double v, double resolution) { return v < resolution && v > -resolution ? 0.0 : v; }
+// |M_t R/(E I33)| below this is the ring solver's noise (residuals ~1e-11):
+// the overlay and the readouts show the twist as 0.
+constexpr double kTwistNoise = 1e-9;
+
 // A residual or tolerance: two significant digits, short exponent ("3.2e-11");
 // values in [1e-3, 1e3) in fixed notation as format_sig.
 std::string format_residual(double v);
