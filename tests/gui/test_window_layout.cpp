@@ -25,12 +25,14 @@
 #include <QTextStream>
 #include <QToolButton>
 #include <QToolTip>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
 
 #include "kneering/state/label_boxes.hpp"
 #include "kneering/widgets/controls_panel.hpp"
+#include "kneering/widgets/knee_view_widget.hpp"
 #include "kneering/widgets/main_window.hpp"
 #include "kneering/widgets/ring_view.hpp"
 #include "kneering/widgets/theme.hpp"
@@ -97,14 +99,39 @@ class LayoutTest : public WindowTest, public ::testing::WithParamInterface<QSize
   double view_share() const { return double(window->ring_view()->height()) / window->view_area()->height(); }
 };
 
+// The median height of the knee view's texts (layer knee), px.
+double knee_text_height(widgets::MainWindow& w) {
+  std::vector<double> h;
+  for (const auto& b : widgets::window_label_boxes(w))
+    if (b.layer == state::LabelLayer::Knee) h.push_back(b.h);
+  if (h.empty()) return 0;
+  std::nth_element(h.begin(), h.begin() + h.size() / 2, h.end());
+  return h[h.size() / 2];
+}
+
 TEST_P(LayoutTest, PresentationModeHasNoClippedTextAndKeepsTheWindowSize) {
   expect_readable("normal");
+  window->view_area()->set_mode(widgets::ViewArea::Mode::Both);
+  ASSERT_TRUE(window->wait_until_idle(kSettleMs));
+  const double knee_text = knee_text_height(*window);
+  ASSERT_GT(knee_text, 0) << "the knee view lists its texts";
   window->set_presentation(true);
   expect_readable("presentation");
   EXPECT_TRUE(window->ring_view()->isVisible());
   // The knee view shown beside or under the ring: both views are drawn and
-  // have a usable size.
+  // have a usable size; side by side only where each is at least 0.8 of its
+  // height wide (the two knees and their labels need the width).
   EXPECT_GE(window->ring_view()->height(), 200);
+  const QWidget* knee = window->knee_view();
+  const QPoint ring_at = window->ring_view()->mapTo(window.get(), QPoint()),
+               knee_at = knee->mapTo(window.get(), QPoint());
+  if (knee_at.y() == ring_at.y()) {
+    EXPECT_GE(knee->width(), 0.75 * knee->height()) << "side by side at " << knee->width() << "x" << knee->height();
+  } else {
+    EXPECT_EQ(knee_at.x(), ring_at.x()) << "one above the other";
+  }
+  // Its text is enlarged with every other text (x1.5, within rounding).
+  EXPECT_GE(knee_text_height(*window), 1.3 * knee_text) << "knee text " << knee_text << " px in normal mode";
   window->set_presentation(false);
   expect_readable("after presentation");
 }

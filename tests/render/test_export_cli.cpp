@@ -19,7 +19,6 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderer.h>
 #include <vtkSTLReader.h>
-#include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
 #include <vtkXMLPolyDataReader.h>
 
@@ -31,6 +30,7 @@
 #include <regex>
 #include <sstream>
 
+#include "field_bar.hpp"
 #include "osmesa_context.hpp"
 #include "png_image.hpp"
 #include "support/run_process.hpp"
@@ -201,13 +201,7 @@ TEST(ExportCli, VtpReadBackRendersColouredByVonMises) {
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   ren->AddActor(actor);
-  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
-  bar->SetLookupTable(mapper->GetLookupTable());
-  bar->SetTitle("von_mises_MPa");
-  bar->SetNumberOfLabels(5);
-  bar->SetPosition(0.9, 0.1);
-  bar->SetWidth(0.08);
-  ren->AddActor2D(bar);
+  ren->AddActor2D(field_bar(mapper->GetLookupTable(), "von_mises_MPa"));
   ren->GetActiveCamera()->SetPosition(1, -2, 1.2);
   ren->GetActiveCamera()->SetViewUp(0, 0, 1);
   ren->ResetCamera();

@@ -12,7 +12,6 @@
 #include <vtkLookupTable.h>
 #include <vtkPointData.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkWarpVector.h>
 #include <vtkXMLUnstructuredGridReader.h>
@@ -22,6 +21,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "field_bar.hpp"
 #include "kneering/fea/fea_run.hpp"
 #include "osmesa_context.hpp"
 #include "png_image.hpp"
@@ -51,16 +51,7 @@ std::vector<unsigned char> render_vonmises(vtkUnstructuredGrid* grid) {
   auto ren = vtkSmartPointer<vtkRenderer>::New();
   ren->SetBackground(0.32, 0.34, 0.43);  // ParaView's default background
   ren->AddActor(actor);
-  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
-  bar->SetLookupTable(lut);
-  bar->SetTitle("von_mises_MPa");
-  bar->SetNumberOfLabels(5);
-  bar->SetTextPositionToPrecedeScalarBar();  // labels left of the bar, clear of the title
-  bar->SetVerticalTitleSeparation(6);
-  bar->SetPosition(0.86, 0.08);
-  bar->SetHeight(0.8);
-  bar->SetWidth(0.1);
-  ren->AddActor2D(bar);
+  ren->AddActor2D(field_bar(lut, "von_mises_MPa"));
   ren->GetActiveCamera()->SetPosition(1, -2, 1.2);
   ren->GetActiveCamera()->SetViewUp(0, 0, 1);
   ren->ResetCamera();

@@ -213,6 +213,37 @@ TEST(KneeView, RenderedLabelsOverlapNothing) {
   }
 }
 
+// Presentation mode's panel (GUI at 1280x800: 748 x 290 px, fonts x1.5 with
+// their small-view floor x1.5): the text is enlarged, and the two panels'
+// titles keep at least a letter's width apart (issue 16: "never meet").
+TEST(KneeView, EnlargedTitlesInANarrowPanelStayApart) {
+  const KneeGeometry g;
+  for (const auto& [w, h] : {std::pair{748, 290}, {560, 400}, {1050, 560}}) {
+    std::array<double, 2> label_h{};
+    for (int k = 0; k < 2; ++k) {
+      KneeView view;
+      KneeViewOptions opt;
+      opt.font_scale = 0.75 * (k == 1 ? 1.5 : 1.0);
+      opt.min_font_scale = k == 1 ? 1.5 : 1.0;
+      view.update({g, {KneeModel::Pin, KneeModel::RollingSliding}, deg_to_rad(30), 1.57, ""}, opt);
+      cli::OffscreenWindow win(w, h);
+      render_in(win, view, "titles_" + std::to_string(w) + "_" + std::to_string(k) + ".png");
+      std::vector<state::LabelBox> titles;
+      for (const state::LabelBox& b : view.label_boxes()) {
+        if (b.text.rfind("Pin", 0) == 0 || b.text.rfind("Model 3", 0) == 0) titles.push_back(b);
+        if (b.text.rfind("tibia axis", 0) == 0) label_h[k] = b.h;
+      }
+      ASSERT_EQ(titles.size(), 2u) << w << "x" << h;
+      const auto& [left, right] =
+          titles[0].x < titles[1].x ? std::pair{titles[0], titles[1]} : std::pair{titles[1], titles[0]};
+      EXPECT_GE(right.x - (left.x + left.w), 0.5 * left.h)
+          << w << "x" << h << ": '" << left.text << "' and '" << right.text << "'";
+      win.window()->RemoveRenderer(view.renderer());
+    }
+    EXPECT_GE(label_h[1], 1.3 * label_h[0]) << w << "x" << h << ": labels enlarged";
+  }
+}
+
 TEST(KneeView, ImagesDifferAlongTheta) {
   KneeView view;
   view.update({KneeGeometry{}, {KneeModel::Pin, KneeModel::RollingSliding}, deg_to_rad(30), 1.57, ""});

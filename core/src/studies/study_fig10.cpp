@@ -2,6 +2,7 @@
 // maximum differences for 0 <= theta < 90 deg (MODEL.md §4, §5, §7).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "kneering/common/errors.hpp"
@@ -77,10 +78,16 @@ FigureData fig10_figure(const Fig10Data& d) {
   f.notes.push_back(
       "maximum differences over 0 <= theta < 90 deg: quantity, peak-relative %, pointwise max % "
       "(at theta deg), paper %");
+  // Three significant digits (whole numbers from 100), as a person reads them
+  // ("26.9 %", not "26.85225212 %"); `study fig10` writes the full values.
+  auto sig3 = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, std::abs(v) >= 100 ? "%.0f" : "%.3g", v);  // "2948", not "2.95e+03"
+    return std::string(buf);
+  };
   for (const Fig10Difference& x : d.differences)
-    f.notes.push_back(x.quantity + ": " + format_number(x.peak_relative_pct) + " %, " +
-                      format_number(x.pointwise_max_pct) + " % (at " + format_number(x.theta_pointwise_deg) +
-                      " deg), paper " + format_number(x.paper_pct) + " %");
+    f.notes.push_back(x.quantity + ": " + sig3(x.peak_relative_pct) + " %, " + sig3(x.pointwise_max_pct) + " % (at " +
+                      sig3(x.theta_pointwise_deg) + " deg), paper " + sig3(x.paper_pct) + " %");
   return f;
 }
 

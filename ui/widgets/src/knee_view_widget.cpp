@@ -26,7 +26,8 @@ std::vector<KneeModel> KneeViewWidget::models_for(KneeModel chosen) {
   return {KneeModel::Pin, chosen == KneeModel::Pin ? KneeModel::RollingSliding : chosen};
 }
 
-void KneeViewWidget::show_result(const SolveResult& r, double font_scale, const std::string& caption) {
+void KneeViewWidget::show_result(const SolveResult& r, double font_scale, const std::string& caption,
+                                 double min_font_scale) {
   scene::KneeViewInput in;
   in.models = models_for(r.state.knee_model);
   in.theta = r.state.theta_rad();
@@ -34,6 +35,7 @@ void KneeViewWidget::show_result(const SolveResult& r, double font_scale, const 
   in.caption = caption;
   scene::KneeViewOptions opt;
   opt.font_scale = font_scale;
+  opt.min_font_scale = min_font_scale;
   opt.dark_background = dark_;
   try {
     impl_->view.update(in, opt);

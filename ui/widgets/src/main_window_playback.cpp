@@ -202,9 +202,10 @@ void MainWindow::update_knee_view() {
   const SolveResult& r = *last_good_;
   if (knee_view_->isVisible()) {
     const QString caption = motion_loaded() ? QString("t = %1 s").arg(playback_->time(), 0, 'f', 2) : QString();
-    // Not enlarged in presentation mode: the side-by-side panel is narrow and
-    // its titles would collide; the drawing itself is larger there.
-    knee_view_->show_result(r, kKneeFontScale, caption.toStdString());
+    // Enlarged in presentation mode as every other text; the knee view's
+    // layout shortens or drops what has no room (its titles never meet).
+    const double enlarge = state_.view.presentation ? kPresentationFontFactor : 1.0;
+    knee_view_->show_result(r, kKneeFontScale * enlarge, caption.toStdString(), enlarge);
     knee_frames_at_result_ = knee_view_->framesRendered();
   }
   if (!area_->explanation()->isVisible()) return;

@@ -39,6 +39,8 @@ ViewArea::ViewArea(QWidget* ring, QWidget* knee, QWidget* timeline, QWidget* par
   col->addWidget(timeline_, 2);  // grows only with a motion's plots (TimelineBar's size policy)
   timeline_->hide();
   knee_->hide();
+  explanation_->installEventFilter(this);
+  timeline_->installEventFilter(this);
   connect(tabs_, &QTabBar::currentChanged, this, [this](int i) { set_mode(static_cast<Mode>(i)); });
 }
 
@@ -61,16 +63,33 @@ void ViewArea::set_timeline_visible(bool on) {
 }
 
 // The timeline (with a motion's plots) takes at most 40 % of the height, so
-// that the views keep the rest; both views side by side unless each would be
-// narrower than 0.6 of its height (then one above the other).
+// that the views keep the rest.
 void ViewArea::resizeEvent(QResizeEvent* e) {
   QWidget::resizeEvent(e);
   if (timeline_->sizePolicy().verticalPolicy() == QSizePolicy::Expanding)  // a motion's plots
     timeline_->setMaximumHeight(static_cast<int>(0.4 * height()));
-  const int views_h =
-      std::max(1, height() - tabs_->height() - (explanation_->isVisible() ? explanation_->height() : 0) -
-                      (timeline_->isVisible() ? timeline_->height() : 0));
-  views_->setDirection(5 * width() >= 6 * views_h ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+  update_direction();
+}
+
+// Also when the explanation wraps to another height or the timeline shows or
+// hides: the direction must not depend on which happened last.
+bool ViewArea::eventFilter(QObject* o, QEvent* e) {
+  if ((o == explanation_ || o == timeline_) &&
+      (e->type() == QEvent::Resize || e->type() == QEvent::Show || e->type() == QEvent::Hide))
+    update_direction();
+  return QWidget::eventFilter(o, e);
+}
+
+// Both views side by side when each is at least 0.8 of its height wide (the
+// knee view draws two knees next to each other, with labels around them);
+// else one above the other. The height is what the tabs, the explanation at
+// this width and the timeline leave.
+void ViewArea::update_direction() {
+  const int w = std::max(1, width());
+  const int expl = explanation_->isVisible() ? explanation_->heightForWidth(w) : 0;
+  const int views_h = std::max(1, height() - tabs_->sizeHint().height() - std::max(0, expl) -
+                                      (timeline_->isVisible() ? timeline_->height() : 0));
+  views_->setDirection(5 * w >= 8 * views_h ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
 }
 
 }  // namespace kneering::widgets

@@ -145,6 +145,8 @@ struct KneeView::Impl {
   struct Frame {
     int w = 0, h = 0, dpi = 72;
     double fs = 1, pad = 0, band = 0;  // font scale, margin, px above the drawing
+    double floor = 1;                  // KneeViewOptions::min_font_scale
+    int at_least(int px) const { return static_cast<int>(std::lround(px * floor)); }
     int panel_font = 14;
     double s = 1;  // px per mm
     V2 focal{0, 0};
@@ -207,6 +209,8 @@ void KneeView::update(const KneeViewInput& in, const KneeViewOptions& opt) {
     throw InvalidInput("knee view: " + std::to_string(in.models.size()) + " models given, allowed 1 or 2");
   if (!(opt.font_scale > 0.1 && opt.font_scale <= 10.0))
     throw InvalidInput("font scale = " + format_number(opt.font_scale) + " is out of range (0.1, 10]");
+  if (!(opt.min_font_scale >= 0.5 && opt.min_font_scale <= 4.0))
+    throw InvalidInput("minimum font scale = " + format_number(opt.min_font_scale) + " is out of range [0.5, 4]");
   Impl& im = *impl_;
   std::vector<KneePanel> panels;
   for (KneeModel m : in.models) panels.push_back(draw_knee_panel(m, in.theta, in.geometry, in.omega));  // validates
@@ -250,16 +254,16 @@ void KneeView::Impl::rebuild_actors() {
   for (size_t i = 0; i < items.size(); ++i) {
     const Item& it = items[i];
     vtkActor* a = actors[i];
-    Item placed = it;
-    for (auto& p : placed.pts) p.x() += offsets[it.panel];
-    if (i >= drawn.size() || drawn[i].pts != placed.pts || drawn[i].z != it.z ||
+    Item moved = it;
+    for (auto& p : moved.pts) p.x() += offsets[it.panel];
+    if (i >= drawn.size() || drawn[i].pts != moved.pts || drawn[i].z != it.z ||
         (drawn[i].width == 0) != (it.width == 0))
       vtkPolyDataMapper::SafeDownCast(a->GetMapper())
           ->SetInputData(polydata(it.pts, offsets[it.panel], it.z, it.width == 0));
     if (i < drawn.size())
-      drawn[i] = std::move(placed);
+      drawn[i] = std::move(moved);
     else
-      drawn.push_back(std::move(placed));
+      drawn.push_back(std::move(moved));
     a->GetProperty()->SetColor(it.color.r, it.color.g, it.color.b);
     a->GetProperty()->SetLineWidth(static_cast<float>(std::max(1.0, it.width * options.font_scale)));
     if (!it.name.empty()) named[{it.panel, it.name}] = a;
@@ -276,7 +280,7 @@ size_t KneeView::Impl::place_title(Frame& f, size_t ti, std::vector<PxBox>& fixe
   std::vector<std::string> forms = {theta + line, theta};
   if (!input.caption.empty()) forms.insert(forms.begin(), theta + line + "    " + input.caption);
   vtkTextActor* title = text(ti++);
-  style(title->GetTextProperty(), std::max(16, static_cast<int>(std::lround(24 * f.fs))), kText, true);
+  style(title->GetTextProperty(), std::max(f.at_least(16), static_cast<int>(std::lround(24 * f.fs))), kText, true);
   f.pad = std::round(12 * f.fs);
   double title_h = 0;
   title->SetVisibility(false);
@@ -291,7 +295,7 @@ size_t KneeView::Impl::place_title(Frame& f, size_t ti, std::vector<PxBox>& fixe
     title->SetVisibility(true);
     break;
   }
-  f.panel_font = std::max(12, static_cast<int>(std::lround(20 * f.fs)));
+  f.panel_font = std::max(f.at_least(12), static_cast<int>(std::lround(20 * f.fs)));
   f.band = f.pad + title_h + f.pad + 1.3 * f.panel_font + f.pad;
   return ti;
 }
@@ -348,9 +352,10 @@ size_t KneeView::Impl::panel_title(const Frame& f, size_t i, size_t ti, PxBox& a
       pt->SetInput(printable(form).c_str());
       style(pt->GetTextProperty(), font, kText, true);
       const auto pb = measure(pt, f.dpi);
-      const double pw = pb[1] - pb[0], ph = pb[3] - pb[2];
-      if (pw > area.x1 - area.x0 - 4) continue;
-      const double x0 = std::clamp(0.5 * (cx0 + cx1) - 0.5 * pw, area.x0, area.x1 - pw);
+      // A letter's width kept free on each side: the two panels' titles never meet.
+      const double pw = pb[1] - pb[0], ph = pb[3] - pb[2], m = std::max(2.0, 0.6 * font);
+      if (pw > area.x1 - area.x0 - 2 * m) continue;
+      const double x0 = std::clamp(0.5 * (cx0 + cx1) - 0.5 * pw, area.x0 + m, area.x1 - m - pw);
       const double y0 = f.h - f.band + f.pad;
       put(pt, x0, y0, f.dpi);
       fixed.push_back({x0, y0, x0 + pw, y0 + ph});
@@ -363,7 +368,7 @@ size_t KneeView::Impl::panel_title(const Frame& f, size_t i, size_t ti, PxBox& a
 
 // The label requests of panel i, each with its shorter forms measured.
 size_t KneeView::Impl::panel_labels(const Frame& f, size_t i, size_t ti, PanelLabels& out) {
-  const int label_font = std::max(11, static_cast<int>(std::lround(17 * f.fs)));
+  const int label_font = std::max(f.at_least(11), static_cast<int>(std::lround(17 * f.fs)));
   for (const LabelSpec& l : panels[i].labels) {
     vtkTextActor* t = text(ti++);
     style(t->GetTextProperty(), label_font, l.color, false);
@@ -419,6 +424,7 @@ void KneeView::Impl::layout() {
   // Small views: the text shrinks with the view (at most to 0.6 of the
   // font scale asked), so that the labels find room at 600 px and below.
   f.fs = options.font_scale * std::clamp(std::min(f.w / 900.0, f.h / 600.0), 0.6, 1.0);
+  f.floor = options.min_font_scale;
   f.dpi = renderer->GetRenderWindow() ? renderer->GetRenderWindow()->GetDPI() : 72;
   titles.clear();
   placed.clear();

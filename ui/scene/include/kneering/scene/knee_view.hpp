@@ -28,6 +28,7 @@ struct KneeViewInput {
 
 struct KneeViewOptions {
   double font_scale = 1.0;       // 1: readable on a 1600 x 1000 image
+  double min_font_scale = 1.0;   // small views shrink text to 11 px labels at least; x this (presentation: 1.5)
   bool dark_background = false;  // slides: apply_dark_background after each layout (image_style.hpp)
 };
 

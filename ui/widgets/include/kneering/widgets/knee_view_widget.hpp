@@ -22,7 +22,9 @@ class KneeViewWidget : public VtkGlWidget {
   ~KneeViewWidget() override;
   // Redraws the knee of r (its model, θ, ω) and schedules a repaint;
   // caption is added to the title (e.g. "t = 0.50 s").
-  void show_result(const SolveResult& r, double font_scale, const std::string& caption = {});
+  // min_font_scale: the smallest text of a small view, x this (KneeViewOptions).
+  void show_result(const SolveResult& r, double font_scale, const std::string& caption = {},
+                   double min_font_scale = 1.0);
   bool has_input() const { return has_input_; }
   void set_dark_background(bool dark) { dark_ = dark; }  // from the next show_result
   // The panels drawn for a chosen knee model: the pin beside it (Model 3

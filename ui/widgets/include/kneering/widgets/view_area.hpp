@@ -27,8 +27,10 @@ class ViewArea : public QWidget {
 
  protected:
   void resizeEvent(QResizeEvent* e) override;
+  bool eventFilter(QObject* o, QEvent* e) override;
 
  private:
+  void update_direction();
   QWidget *ring_, *knee_, *timeline_;
   QBoxLayout* views_;
   QTabBar* tabs_;
