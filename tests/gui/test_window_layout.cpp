@@ -34,6 +34,7 @@
 #include "kneering/widgets/controls_panel.hpp"
 #include "kneering/widgets/knee_view_widget.hpp"
 #include "kneering/widgets/main_window.hpp"
+#include "kneering/widgets/plots_view.hpp"
 #include "kneering/widgets/ring_view.hpp"
 #include "kneering/widgets/theme.hpp"
 #include "kneering/widgets/timeline_bar.hpp"
@@ -153,6 +154,20 @@ TEST_P(LayoutTest, OpeningAMotionKeepsTheWindowTheSliderAndTheView) {
   ASSERT_TRUE(time);
   const QRect readout(time->mapTo(window.get(), QPoint()), time->size());
   EXPECT_FALSE(speed.intersects(readout));
+  // The motion plots keep their height for the data: a low strip is drawn
+  // compact (no titles, no one-series legends), where each plot area keeps
+  // 30 % of the strip's height (the axes' ticks and titles take the rest),
+  // and 40 % in a taller strip with titles.
+  auto* plots = window->timeline()->plots();
+  ASSERT_TRUE(wait_for([&] { return plots->drawn(); }, kSettleMs));
+  EXPECT_EQ(plots->compact(), plots->height() < 170) << "strip " << plots->height() << " px";
+  for (const scene::PanelLayout& l : plots->layout()) {
+    EXPECT_GE(l.plot[3] - l.plot[1], (plots->compact() ? 0.3 : 0.4) * plots->height())
+        << "plot area of a " << plots->height() << " px strip";
+    if (plots->compact()) {
+      EXPECT_EQ(l.legend[2] - l.legend[0], 0) << "no legend of one series";
+    }
+  }
   window->set_presentation(true);
   expect_readable("motion in presentation");
   EXPECT_GE(slider->width(), 200);

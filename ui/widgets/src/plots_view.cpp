@@ -118,9 +118,22 @@ std::size_t PlotsView::visible_count() const {
       visible_.begin(), visible_.end(), [&](int i) { return i >= 0 && i < static_cast<int>(fig_->panels.size()); }));
 }
 
+// Below this height a row of panels is drawn compact: titles, subtitle,
+// notes and one-series legends would take half of it (the motion strip in
+// normal mode at 1280 x 800 is ~100 px).
+constexpr int kCompactRowPx = 170;
+
+bool PlotsView::compact_for(int height) const {
+  const int n = static_cast<int>(visible_count());
+  const int rows = (std::max(1, n) + std::max(1, columns_) - 1) / std::max(1, columns_);
+  return height < kCompactRowPx * font_scale_ * std::max(1, rows);
+}
+
 void PlotsView::resizeEvent(QResizeEvent* e) {
   VtkGlWidget::resizeEvent(e);
-  if (fig_ && min_panel_w_ > 0 && columns_for(e->size().width(), static_cast<int>(visible_count())) != columns_)
+  if (!fig_) return;
+  if ((min_panel_w_ > 0 && columns_for(e->size().width(), static_cast<int>(visible_count())) != columns_) ||
+      compact_for(e->size().height()) != compact_)
     rebuild();
 }
 
@@ -138,6 +151,7 @@ void PlotsView::rebuild() {
   const int n = static_cast<int>(shown.panels.size());
   style.columns = columns_ = columns_for(width(), n);
   rows_ = (std::max(1, n) + columns_ - 1) / columns_;
+  style.compact = compact_ = compact_for(height());
   // Each row at least min_panel_h_ (+ the figure title); a scroll area shows the rest.
   if (min_panel_h_ > 0) setMinimumHeight(rows_ * min_panel_h_ + 30);
   scene::build_figure(impl_->actor->GetScene(), shown, style);

@@ -196,7 +196,7 @@ bool FigureFrame::Paint(vtkContext2D* painter) {
   tp->SetBold(true);
   tp->SetJustificationToCentered();
   tp->SetVerticalJustificationToTop();
-  painter->DrawString(0.5f * w, h - 0.6f * static_cast<float>(title_size), title.c_str());
+  if (!title.empty()) painter->DrawString(0.5f * w, h - 0.6f * static_cast<float>(title_size), title.c_str());
   style_text(tp, note_size, theme);
   if (!subtitle.empty()) {
     tp->SetJustificationToCentered();

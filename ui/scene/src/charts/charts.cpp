@@ -95,9 +95,9 @@ void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyl
   const double fs = style.font_scale;
 
   auto frame = vtkSmartPointer<detail::FigureFrame>::New();
-  frame->title = fig.title.empty() ? fig.id : fig.title;
-  frame->notes = fig.notes;
-  frame->subtitle = line_styles(fig, style);
+  frame->title = style.compact ? "" : fig.title.empty() ? fig.id : fig.title;
+  if (!style.compact) frame->notes = fig.notes;
+  if (!style.compact) frame->subtitle = line_styles(fig, style);
   frame->figure = fig;
   frame->style = style;
   frame->title_size = static_cast<int>(std::lround(22 * fs));
@@ -106,10 +106,12 @@ void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyl
 
   auto matrix = vtkSmartPointer<vtkChartMatrix>::New();
   matrix->SetSize(vtkVector2i(cols, rows));
-  const int top =
-      static_cast<int>(std::lround(2.2 * frame->title_size + (frame->subtitle.empty() ? 0.0 : 1.3 * frame->note_size)));
+  const int top = style.compact
+                      ? static_cast<int>(std::lround(8 * fs))
+                      : static_cast<int>(std::lround(2.2 * frame->title_size +
+                                                     (frame->subtitle.empty() ? 0.0 : 1.3 * frame->note_size)));
   const int bottom =
-      static_cast<int>(std::lround((0.6 + 1.5 * static_cast<double>(fig.notes.size())) * frame->note_size));
+      static_cast<int>(std::lround((0.6 + 1.5 * static_cast<double>(frame->notes.size())) * frame->note_size));
   matrix->SetBorders(static_cast<int>(10 * fs), bottom, static_cast<int>(10 * fs), top);
   matrix->SetGutter(vtkVector2f(static_cast<float>(30 * fs), static_cast<float>(30 * fs)));
   // Panels with the same series names share one legend, on the last panel.
@@ -124,8 +126,11 @@ void build_figure(vtkContextScene* scene, const FigureData& fig, const ChartStyl
   for (int i = 0; i < static_cast<int>(fig.panels.size()); ++i) {
     auto chart = vtkSmartPointer<detail::PanelChart>::New();
     charts.push_back(chart);
-    detail::fill_chart(chart, fig.panels[static_cast<size_t>(i)], style);
+    Panel panel = fig.panels[static_cast<size_t>(i)];
+    if (style.compact) panel.title.clear();
+    detail::fill_chart(chart, panel, style);
     if (shared && i + 1 < static_cast<int>(fig.panels.size())) chart->SetShowLegend(false);
+    if (style.compact && panel.series.size() <= 1) chart->SetShowLegend(false);
     chart->panel_index = i;
     matrix->SetChart(vtkVector2i(i % cols, rows - 1 - i / cols), chart);  // (0, 0) is bottom-left
     // A last panel alone in a shorter last row spans the rest of it (the

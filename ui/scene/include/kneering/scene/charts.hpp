@@ -24,6 +24,10 @@ struct ChartStyle {
   ChartTheme theme = ChartTheme::Light;
   std::optional<double> marker_x;  // vertical line at the current theta (GUI)
   int columns = 0;                 // panels per row; 0: 1-3 side by side, more in two columns
+  // A low strip (the GUI's motion plots at 1280 x 800): no figure title,
+  // subtitle or notes, no panel titles (the y axis names the quantity) and
+  // no legend of one series, so the plots keep the height.
+  bool compact = false;
 };
 
 // Replaces the content of `scene` with the panels of fig laid out in a grid.

@@ -35,6 +35,8 @@ class PlotsView : public VtkGlWidget {
   // Panels per row and rows of the last build (for tests).
   int columns() const { return columns_; }
   int rows() const { return rows_; }
+  // Built compact (ChartStyle::compact): a row lower than kCompactRowPx.
+  bool compact() const { return compact_; }
   // The last figure or marker change is on screen (a rebuilt figure takes a
   // few frames: the charts fit their ticks and legend to the previous layout).
   bool drawn() const;
@@ -58,6 +60,8 @@ class PlotsView : public VtkGlWidget {
   long drawn_at_ = 0;                       // framesRendered() when the last change is drawn
   int min_panel_w_ = 0, min_panel_h_ = 0;   // 0: no grid rule
   int columns_ = 0, rows_ = 0;
+  bool compact_ = false;
+  bool compact_for(int height) const;
   bool dark_ = false;
   double font_scale_ = 1.0;
 };
