@@ -176,3 +176,17 @@ TEST_F(WindowTest, VerdictPanelShowsTheCachedFeaCheckOfTheDesign) {
   EXPECT_TRUE(v->fea_tooltip().contains(QString::fromUtf8("θ = 120°: X_e −0.92 %"))) << v->fea_tooltip().toStdString();
   if (const char* shot = std::getenv("KNEERING_TEST_SHOT")) window->grab().save(QString::fromLocal8Bit(shot));
 }
+
+// A 3D check cached while the window shows the design (kneering-cli fea run
+// in a terminal) appears without an edit: the panel looks again every 3 s.
+TEST_F(WindowTest, AFeaCheckCachedMeanwhileAppearsWithoutAnEdit) {
+  test::ScopedFeaCache cache;
+  widgets::VerdictPanel* v = window->verdict();
+  ASSERT_TRUE(window->wait_until_idle(kSettleMs));
+  ASSERT_TRUE(v->verdict_state());
+  EXPECT_TRUE(v->fea_text().isEmpty()) << v->fea_text().toStdString();
+  test::plant_fea(window->state().ring_design());
+  // Only a hang fails: the poll interval is 3 s.
+  ASSERT_TRUE(wait_for([&] { return !v->fea_text().isEmpty(); }, 20000)) << "the cached check never appeared";
+  EXPECT_TRUE(v->fea_text().contains(QString::fromUtf8("X_e −1.54 % at 60°"))) << v->fea_text().toStdString();
+}

@@ -15,6 +15,8 @@
 namespace kneering::widgets {
 
 namespace {
+
+constexpr int kFeaPollMs = 3000;  // the 3D-check cache looked up again (a small file read)
 constexpr int kDebounceMs = 150;  // edits closer than this are assessed once
 
 struct Assessed {
@@ -94,6 +96,14 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent), runner_(new Revie
   fea_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   fea_->hide();
   layout->addWidget(fea_);
+  // A 3D check run meanwhile (kneering-cli fea in a terminal) shows up
+  // without a re-assessment: the cache is looked up again every few seconds.
+  auto* fea_poll = new QTimer(this);
+  fea_poll->setInterval(kFeaPollMs);
+  connect(fea_poll, &QTimer::timeout, this, [this] {
+    if (isVisible()) refresh_fea();
+  });
+  fea_poll->start();
   governs_ = new QLabel;  // which subject / tolerance corner governs (MODEL.md §9)
   governs_->setObjectName("verdict_governs");
   governs_->setWordWrap(true);
@@ -278,6 +288,17 @@ QString VerdictPanel::fea_text() const {
   return !fea_->isHidden() ? QString(fea_->text()).replace(QChar(0x00A0), ' ') : QString();
 }
 QString VerdictPanel::fea_tooltip() const { return !fea_->isHidden() ? fea_->toolTip() : QString(); }
+
+void VerdictPanel::refresh_fea() {
+  if (!shown_ || !shown_state_ || shown_->rows.empty()) return;
+  auto v = std::make_shared<state::VerdictData>(*shown_);
+  v->fea_check.clear();
+  v->fea_how.clear();
+  state::add_fea_check(shown_state_->ring_design(), *v);
+  if (v->fea_check == shown_->fea_check && v->fea_how == shown_->fea_how) return;
+  shown_ = v;
+  show_fea(*v);
+}
 
 void VerdictPanel::show_fea(const state::VerdictData& v) {
   fea_->setText(QString::fromStdString(state::keep_expressions_together(v.fea_check)));

@@ -39,6 +39,9 @@ class VerdictPanel : public QWidget {
   // The governing case (MODEL.md §9): the shown subject, the tolerance
   // corner that governs (from the verdict) and the population's note.
   void set_population_note(const QString& note);
+  // Looks the shown design's 3D check up in the cache again (docs/FEA.md) and
+  // shows it if it changed; also every 3 s while the panel is visible.
+  void refresh_fea();
   QString governs_text() const;
   // The cached 3D check's line (docs/FEA.md) and its tooltip; empty if none.
   QString fea_text() const;
