@@ -101,8 +101,8 @@ TEST(AnimateCli, DefaultCycleReturnsToTheStart) {
 // (--view ring). Against --draw-every-frame, which renders every frame in full:
 // - the ring half is equal pixel for pixel outside the solver line, which
 //   reports each solve's own iterations and time;
-// - the knee half may differ only where coincident lines meet (their order
-//   at equal depth follows the GL state the ring's renderer left): under 0.1 %.
+// - the knee half, drawn alone, is equal pixel for pixel (its strokes are
+//   ordered by depth, not by the GL state the ring's renderer leaves).
 TEST(AnimateCli, TheWayBackShowsWhatAFullDrawShows) {
   for (const std::string view : {"both", "ring"}) {
     SCOPED_TRACE(view);
@@ -147,7 +147,7 @@ TEST(AnimateCli, TheWayBackShowsWhatAFullDrawShows) {
       EXPECT_EQ(ring_diff, 0) << name;
       knee_worst = std::max(knee_worst, knee_diff);
     }
-    EXPECT_LT(knee_worst, (640 - ring_w) * 360 / 1000 + 1);
+    EXPECT_EQ(knee_worst, 0);
   }
 }
 

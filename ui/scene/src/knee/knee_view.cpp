@@ -229,7 +229,12 @@ void KneeView::update(const KneeViewInput& in, const KneeViewOptions& opt) {
     const KneePanel& p = im.panels[i];
     const int pi = static_cast<int>(i);
     for (const Fill& f : p.fills) im.items.push_back({f.pts, f.color, 0, 0.0, pi, f.name});
-    for (const Stroke& s : p.strokes) im.items.push_back({s.pts, s.color, s.width, 1.0, pi, s.name});
+    // Each stroke a hair in front of the one before (painter's order by the
+    // depth test, not by the GL depth function another renderer left set).
+    for (size_t k = 0; k < p.strokes.size(); ++k) {
+      const Stroke& s = p.strokes[k];
+      im.items.push_back({s.pts, s.color, s.width, 1.0 + 1e-3 * static_cast<double>(k), pi, s.name});
+    }
     for (const Fill& f : p.marks) im.items.push_back({f.pts, f.color, 0, 2.0, pi, f.name});
   }
   im.rebuild_actors();
