@@ -5,6 +5,7 @@
 // two independent rasterizers against VTK's OpenGL one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -156,6 +157,41 @@ TEST_F(VectorCli, RasterizedVectorFilesLookLikeThePng) {
       EXPECT_LT(lv / lp, 2.0);
       EXPECT_GT(text_cells, 20);
     }
+}
+
+// The panel titles of fig10 ("f_n" in ASCII outlines, "f_θ" and "τ_a" as
+// cairo text) lie on the rows of the PNG's within a pixel: the outlines are
+// raised by the pixel FreeType's bitmaps sit above them, and text outside
+// ASCII sits on the baseline of "x" in its box (RENDERING.md "Vector
+// output"). Placing the ink top at the box top, as before, lifted "τ_a",
+// which has no tall letter, 3 px above the PNG's.
+TEST_F(VectorCli, PanelTitlesLieOnThePngsRows) {
+  for (const auto& r : raster_) ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir_ + "/png/fig10.layout.json");
+  const nlohmann::json layout = nlohmann::json::parse(in);
+  const Image p = read_png(dir_ + "/png/fig10.png");
+  for (const char* f : {"pdf", "svg"}) {
+    const Image v = read_png(dir_ + "/fig10_" + f + ".png");
+    ASSERT_EQ(v.height, p.height) << f;
+    int panel = 0;
+    for (const auto& pl : layout["panels"]) {
+      SCOPED_TRACE(std::string(f) + " panel " + std::to_string(panel++));
+      const int x0 = pl["plot"][0].get<int>(), x1 = pl["plot"][2].get<int>(), y1 = pl["plot"][3].get<int>();
+      // The dark rows in the band above the plot box (bottom-left origin).
+      auto rows = [&](const Image& im) {
+        int lo = 1 << 30, hi = -1;
+        for (int y = y1 + 2; y < y1 + 35; ++y)
+          for (int x = x0; x < x1; ++x)
+            if (dark(im.rgb(x, y))) lo = std::min(lo, y), hi = std::max(hi, y);
+        return std::pair{lo, hi};
+      };
+      const auto [plo, phi] = rows(p);
+      const auto [vlo, vhi] = rows(v);
+      ASSERT_GE(phi, plo) << "the PNG has a title above the plot";
+      EXPECT_LE(std::abs(vlo - plo), 1) << "bottom row " << vlo << " against the PNG's " << plo;
+      EXPECT_LE(std::abs(vhi - phi), 1) << "top row " << vhi << " against the PNG's " << phi;
+    }
+  }
 }
 
 // --scale 2 draws the same figure at twice the size: downsampled 2 x 2 it

@@ -25,6 +25,13 @@ namespace kneering::scene::detail {
 vtkStandardNewMacro(CairoContextDevice2D);
 
 namespace {
+
+// FreeType's bitmaps, which the PNG shows, sit one pixel above the outlines
+// of the same text in the same box (measured with vtkTextRenderer: ink rows
+// [4, 11] against outline y [3, 11] for "xo" at 15 px, the same at 22 and
+// 40 px, bold, centred, and turned by 90 degrees; the columns agree). The
+// vector output raises its text by that pixel.
+constexpr double kBitmapRaise = 1.0;
 constexpr double kPi = 3.14159265358979323846;
 
 void set_rgba(cairo_t* cr, const unsigned char* c, int nc) {
@@ -304,10 +311,15 @@ std::string without_trailing_blank_lines(const std::string& s) {
 // Text outside ASCII as cairo text in the font the PNG uses (the property's
 // font file is DejaVu Sans, unicode_text.cpp, found by fontconfig by name):
 // vtkTextRenderer's StringToPath drops every glyph outside ASCII ("θ (°)"
-// drew as "()"). Its ink box, turned by the orientation, takes the top-left
-// corner of the box bb that vtkTextRenderer measured (the box of the text with
-// its padding lines, which sit below).
-bool CairoContextDevice2D::DrawUnicodeText(const std::string& text, double ox, double oy, int box_height) {
+// drew as "()"). Its ink box, turned by the orientation, takes the left (and,
+// turned, the top) of the box bb that vtkTextRenderer measured (the box of the
+// text with its padding lines, which sit below). Horizontal text sits on the
+// baseline the ASCII outlines use: that of "x" with the same padding lines in
+// the same box (the box is the font's line box, whatever the glyphs), raised
+// by the pixel the outlines are (kBitmapRaise); "σ_y" beside "shear" in a
+// legend then shares its line.
+bool CairoContextDevice2D::DrawUnicodeText(const std::string& text, const std::string& measured, double ox, double oy,
+                                           int box_height) {
   if (text.find('\n') != std::string::npos) return false;  // several lines: the path below
   vtkTextProperty* t = this->TextProp;
   const bool file = t->GetFontFamily() == VTK_FONT_FILE;  // DejaVu Sans, as the PNG: no bold or italic face
@@ -325,7 +337,22 @@ bool CairoContextDevice2D::DrawUnicodeText(const std::string& text, double ox, d
       min_x = std::min(min_x, ca * x - sa * y);
       min_y = std::min(min_y, sa * x + ca * y);
     }
-  cairo_translate(cr_, ox - min_x, oy - box_height - min_y);
+  double shift_y = oy - box_height - min_y;
+  if (t->GetOrientation() == 0) {
+    const size_t nl = measured.find('\n');
+    std::string proxy = "x";  // by append: GCC 12 warns (-Wrestrict, a false positive) on "x" + string
+    if (nl != std::string::npos) proxy.append(measured, nl, std::string::npos);
+    vtkTextRenderer* tren = vtkTextRenderer::GetInstance();
+    vtkNew<vtkPath> path;
+    int pbb[4];
+    if (tren && tren->GetBoundingBox(t, proxy, pbb, dpi_) && tren->StringToPath(t, proxy, path, dpi_) &&
+        path->GetNumberOfPoints() > 0) {
+      double base = 1e300;  // the bottom of "x": the first line's baseline
+      for (vtkIdType i = 0; i < path->GetNumberOfPoints(); ++i) base = std::min(base, path->GetPoint(i)[1]);
+      shift_y = oy - (base + kBitmapRaise - pbb[2]);
+    }
+  }
+  cairo_translate(cr_, ox - min_x, shift_y);
   cairo_rotate(cr_, a);  // counter-clockwise on the page
   const double* c = t->GetColor();
   cairo_set_source_rgba(cr_, c[0], c[1], c[2], t->GetOpacity());
@@ -347,7 +374,8 @@ void CairoContextDevice2D::DrawString(float* point, const vtkStdString& string) 
   align_text(static_cast<float>(bb[1] - bb[0] + 1) / xs, static_cast<float>(bb[3] - bb[2] + 1) / ys, p);
   double ox, oy;
   map(p[0], p[1], ox, oy);  // device position of the box's lower-left corner
-  if (!ascii(string) && DrawUnicodeText(without_trailing_blank_lines(string), ox, oy, bb[3] - bb[2] + 1)) return;
+  if (!ascii(string) && DrawUnicodeText(without_trailing_blank_lines(string), string, ox, oy, bb[3] - bb[2] + 1))
+    return;
   vtkNew<vtkPath> path;
   if (!tren->StringToPath(this->TextProp, string, path, dpi_)) return;
   auto* pts = vtkFloatArray::SafeDownCast(path->GetPoints()->GetData());
@@ -355,7 +383,7 @@ void CairoContextDevice2D::DrawString(float* point, const vtkStdString& string) 
   if (!pts || !codes) return;
   auto at = [&](vtkIdType i, double& x, double& y) {
     x = ox + (static_cast<double>(pts->GetValue(3 * i)) - bb[0]);
-    y = oy - (static_cast<double>(pts->GetValue(3 * i + 1)) - bb[2]);
+    y = oy - (static_cast<double>(pts->GetValue(3 * i + 1)) + kBitmapRaise - bb[2]);
   };
   cairo_new_path(cr_);
   double cx = 0, cy = 0;  // current point, for quadratic -> cubic

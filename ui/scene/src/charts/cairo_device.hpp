@@ -81,7 +81,7 @@ class CairoContextDevice2D : public vtkContextDevice2D {
   int height_ = 0;
   int dpi_ = 72;
   // Non-ASCII text of one line as cairo text, its box's top-left at (ox, oy - box_height); false: not drawn.
-  bool DrawUnicodeText(const std::string& text, double ox, double oy, int box_height);
+  bool DrawUnicodeText(const std::string& text, const std::string& measured, double ox, double oy, int box_height);
   Mat m_{1, 0, 0, 0, 1, 0, 0, 0, 1};
   std::vector<Mat> stack_;
   int clip_[4] = {0, 0, 0, 0};
