@@ -6,6 +6,21 @@ target_link_libraries(kneering_png_image PUBLIC VTK::IOImage VTK::CommonDataMode
 target_compile_definitions(kneering_png_image PRIVATE KNEERING_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
 kneering_warnings(kneering_png_image)
 
+# A test that renders in-process through OSMesa as kneering-cli-draw does:
+# libOSMesa linked first, the routing of app/cli/draw compiled in and its
+# overrides exported (../shared/PLATFORM.md), VTK's factories initialized.
+function(kneering_add_osmesa_gtest name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  kneering_add_gtest(${name}
+    SOURCES ${T_SOURCES}
+            ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_context.cpp
+    LIBS ${OSMESA_LIBRARY} ${T_LIBS} LABELS render)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/app/cli ${PROJECT_SOURCE_DIR}/app/cli/common
+                             ${PROJECT_SOURCE_DIR}/app/cli/draw)
+  set_target_properties(${name} PROPERTIES ENABLE_EXPORTS ON)
+  vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
+endfunction()
+
 kneering_add_gtest(test_render_cli SOURCES test_render_cli.cpp
   LIBS kneering_png_image kneering_test_support LABELS render)
 kneering_add_gtest(test_osmesa_routing SOURCES test_osmesa_routing.cpp
@@ -20,22 +35,12 @@ kneering_add_gtest(test_vector_cli SOURCES test_vector_cli.cpp
 # The scene and the charts rendered in-process through OSMesa (Scene::pick,
 # in-place updates, move_marker): the test links libOSMesa first and carries
 # the routing of kneering-cli, exactly as kneering-cli does.
-kneering_add_gtest(test_scene_osmesa
-  SOURCES test_scene_pick.cpp test_charts.cpp test_overlay_layout.cpp
-          ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_context.cpp
-  LIBS ${OSMESA_LIBRARY} kneering::scene kneering_png_image LABELS render)
-target_include_directories(test_scene_osmesa PRIVATE ${PROJECT_SOURCE_DIR}/app/cli ${PROJECT_SOURCE_DIR}/app/cli/common ${PROJECT_SOURCE_DIR}/app/cli/compute ${PROJECT_SOURCE_DIR}/app/cli/draw ${PROJECT_SOURCE_DIR}/app/cli/explore ${PROJECT_SOURCE_DIR}/app/cli/report)
-set_target_properties(test_scene_osmesa PROPERTIES ENABLE_EXPORTS ON)
-vtk_module_autoinit(TARGETS test_scene_osmesa MODULES ${VTK_LIBRARIES})
+kneering_add_osmesa_gtest(test_scene_osmesa SOURCES test_scene_pick.cpp test_charts.cpp test_overlay_layout.cpp
+  LIBS kneering::scene kneering_png_image)
 
 # The knee close-up (KneeView) in-process through OSMesa, as test_scene_osmesa.
-kneering_add_gtest(test_knee_view
-  SOURCES test_knee_view.cpp
-          ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_context.cpp
-  LIBS ${OSMESA_LIBRARY} kneering::scene kneering_png_image LABELS render)
-target_include_directories(test_knee_view PRIVATE ${PROJECT_SOURCE_DIR}/app/cli ${PROJECT_SOURCE_DIR}/app/cli/common ${PROJECT_SOURCE_DIR}/app/cli/compute ${PROJECT_SOURCE_DIR}/app/cli/draw ${PROJECT_SOURCE_DIR}/app/cli/explore ${PROJECT_SOURCE_DIR}/app/cli/report)
-set_target_properties(test_knee_view PROPERTIES ENABLE_EXPORTS ON)
-vtk_module_autoinit(TARGETS test_knee_view MODULES ${VTK_LIBRARIES})
+kneering_add_osmesa_gtest(test_knee_view SOURCES test_knee_view.cpp
+  LIBS kneering::scene kneering_png_image)
 
 # kneering-cli animate: PNG series, Ogg/Theora (ffprobe), bad input, Ctrl-C.
 kneering_add_gtest(test_animate_cli SOURCES test_animate_cli.cpp
@@ -48,15 +53,8 @@ kneering_add_gtest(test_report_cli SOURCES test_report_cli.cpp
 
 # kneering-cli export: STL, VTP, PVD read back with VTK; the VTP rendered
 # in-process through the OSMesa routing (as test_knee_view).
-kneering_add_gtest(test_export_cli
-  SOURCES test_export_cli.cpp
-          ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_context.cpp
-  LIBS ${OSMESA_LIBRARY} kneering::core kneering_png_image kneering_test_support nlohmann_json::nlohmann_json
-       ${VTK_LIBRARIES}
-  LABELS render)
-target_include_directories(test_export_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli ${PROJECT_SOURCE_DIR}/app/cli/common ${PROJECT_SOURCE_DIR}/app/cli/compute ${PROJECT_SOURCE_DIR}/app/cli/draw ${PROJECT_SOURCE_DIR}/app/cli/explore ${PROJECT_SOURCE_DIR}/app/cli/report)
-set_target_properties(test_export_cli PROPERTIES ENABLE_EXPORTS ON)
-vtk_module_autoinit(TARGETS test_export_cli MODULES ${VTK_LIBRARIES})
+kneering_add_osmesa_gtest(test_export_cli SOURCES test_export_cli.cpp
+  LIBS kneering::core kneering_png_image kneering_test_support nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
 
 # --label-boxes of render and animate over a grid of sizes, views, angles and
 # knees: no overlap, inside the image, ink in each box; the JSON round trip.
@@ -64,12 +62,5 @@ kneering_add_gtest(test_label_boxes SOURCES test_label_boxes.cpp
   LIBS kneering_png_image kneering_test_support kneering::state nlohmann_json::nlohmann_json LABELS render)
 
 # The 3D check's .vtu read back by VTK's XML reader and rendered by von Mises (docs/FEA.md).
-kneering_add_gtest(test_fea_vtu_view
-  SOURCES test_fea_vtu_view.cpp
-          ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_routing.cpp ${PROJECT_SOURCE_DIR}/app/cli/draw/osmesa_context.cpp
-  LIBS ${OSMESA_LIBRARY} kneering::core kneering_png_image kneering_test_support nlohmann_json::nlohmann_json
-       ${VTK_LIBRARIES}
-  LABELS render)
-target_include_directories(test_fea_vtu_view PRIVATE ${PROJECT_SOURCE_DIR}/app/cli ${PROJECT_SOURCE_DIR}/app/cli/common ${PROJECT_SOURCE_DIR}/app/cli/compute ${PROJECT_SOURCE_DIR}/app/cli/draw ${PROJECT_SOURCE_DIR}/app/cli/explore ${PROJECT_SOURCE_DIR}/app/cli/report)
-set_target_properties(test_fea_vtu_view PROPERTIES ENABLE_EXPORTS ON)
-vtk_module_autoinit(TARGETS test_fea_vtu_view MODULES ${VTK_LIBRARIES})
+kneering_add_osmesa_gtest(test_fea_vtu_view SOURCES test_fea_vtu_view.cpp
+  LIBS kneering::core kneering_png_image kneering_test_support nlohmann_json::nlohmann_json ${VTK_LIBRARIES})

@@ -7,7 +7,9 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <filesystem>
 
+#include "kneering/fea/fea_cache.hpp"
 #include "kneering/state/number_format.hpp"
 #include "kneering/widgets/glossary.hpp"
 #include "kneering/widgets/review_runner.hpp"
@@ -16,7 +18,7 @@ namespace kneering::widgets {
 
 namespace {
 
-constexpr int kFeaPollMs = 3000;  // the 3D-check cache looked up again (a small file read)
+constexpr int kFeaPollMs = 3000;  // the 3D-check cache folder checked again (one stat)
 constexpr int kDebounceMs = 150;  // edits closer than this are assessed once
 
 struct Assessed {
@@ -101,7 +103,13 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent), runner_(new Revie
   auto* fea_poll = new QTimer(this);
   fea_poll->setInterval(kFeaPollMs);
   connect(fea_poll, &QTimer::timeout, this, [this] {
-    if (isVisible()) refresh_fea();
+    if (!isVisible()) return;
+    // Only when the cache folder changed (a new entry is renamed into it): one stat, not a lookup, per poll.
+    std::error_code ec;
+    const auto written = std::filesystem::last_write_time(fea::fea_cache_dir(), ec);
+    if (ec || written == fea_dir_written_) return;
+    fea_dir_written_ = written;
+    refresh_fea();
   });
   fea_poll->start();
   governs_ = new QLabel;  // which subject / tolerance corner governs (MODEL.md §9)

@@ -5,6 +5,7 @@
 // computed. Follows every edit of the design; the assessment runs off the UI
 // thread (ReviewRunner), a newer edit cancels the running one.
 #include <QWidget>
+#include <filesystem>
 #include <memory>
 #include <optional>
 
@@ -81,6 +82,7 @@ class VerdictPanel : public QWidget {
   std::vector<std::pair<QString, Row>> rows_;
   std::optional<state::DesignState> requested_, shown_state_;
   std::shared_ptr<const state::VerdictData> shown_;
+  std::filesystem::file_time_type fea_dir_written_{};  // the 3D-check cache folder at the last poll
 };
 
 // The band colours (background, text) shared with the design-space view.
