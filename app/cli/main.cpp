@@ -68,6 +68,8 @@ int kneering::cli::run_cli(int argc, char** argv) {
   CLI::App app{"kneering-cli: bio-joint knee model and compliant ring sensor (docs/CLI.md)", "kneering-cli"};
   app.set_version_flag("--version", std::string("kneering ") + KNEERING_VERSION);
   app.require_subcommand(1, 1);
+  // A flag takes no value: "--self-weight=-1" or "--strict=0" is refused (exit 2), never read as on or off.
+  app.option_defaults()->disable_flag_override();
   const std::vector<Command> commands = register_commands(app);
   // CLI11 reports an unknown command only as "A subcommand is required": name it.
   if (argc > 1 && argv[1][0] != '-') {

@@ -56,6 +56,7 @@ std::shared_ptr<Design> make_design(const std::vector<std::string>& args, const 
   auto d = std::make_shared<Design>();
   d->options.knee = default_knee;
   CLI::App app{"ring design"};
+  app.option_defaults()->disable_flag_override();  // as kneering-cli (main.cpp)
   cli::add_ring_options(&app, d->options);
   parse_args(app, args);
   const RingDesign design = cli::ring_design(d->options);  // InvalidInput -> ValueError

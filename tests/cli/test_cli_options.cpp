@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "support/expect_cli.hpp"
@@ -43,6 +45,21 @@ TEST(CliOptions, OutDirectoriesAreCreated) {
   const auto a = run_cli("animate --view knee --theta-deg 0:10:5 --size 160x120 --out " + animate.string());
   ASSERT_EQ(a.exit_code, 0) << a.err;
   EXPECT_FALSE(fs::is_empty(animate));
+}
+
+// A flag takes no value: "--self-weight=-1" once read as off and "=5" as on.
+TEST(CliOptions, FlagsTakeNoValue) {
+  const fs::path out = fresh("flag_value");
+  const std::vector<std::pair<std::string, std::string>> flags = {
+      {"ring --theta-deg 30", "self-weight"},
+      {"assess --theta-deg 0:60:30", "strict"},
+      {"animate --theta-deg 0:10:5 --out " + out.string(), "draw-every-frame"}};
+  for (const char* v : {"-1", "0", "false", "5", "nan"})  // "=true" and "=" say what the flag does: accepted
+    for (const auto& [command, flag] : flags) {
+      const std::string args = command + " --" + flag + "=" + v;
+      expect_bad_input(args, {flag});
+      EXPECT_FALSE(fs::exists(out)) << args;
+    }
 }
 
 TEST(CliOptions, RenderKneeViewDrawsTheGivenKneeModel) {
