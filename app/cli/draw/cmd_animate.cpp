@@ -425,10 +425,8 @@ int write_frames(const AnimateArgs& a, const AnimatePlan& p, const std::vector<R
     }
     prepare(next_render(i + 1));  // while i is rasterized
     vtkSmartPointer<vtkImageData> image = frames.image(with_ring ? nullptr : &kept_ring.at(ring_src));
-    if (plan.keep[i] && plan.last_use[i] > i) {
-      if (plan.whole_reused[i]) kept.emplace(i, frames.pack(image, false));
-      if (plan.ring_reused[i]) kept_ring.emplace(i, frames.pack(image, true));
-    }
+    if (plan.whole_reused[i]) kept.emplace(i, frames.pack(image, false));  // reused: kept, and shown later
+    if (plan.ring_reused[i]) kept_ring.emplace(i, frames.pack(image, true));
     release(ring_src, i);
     sink->push(image, i);
     progress("frame", i + 1, n);
