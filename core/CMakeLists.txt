@@ -21,6 +21,7 @@ set(KNEE_SOURCES
 set(ROD_SOURCES
   src/rod/shooting_options.cpp
   src/rod/section.cpp
+  src/rod/simd.cpp
   src/rod/section_stress.cpp
   src/rod/rod_geometry.cpp
   src/rod/rod_formulations.cpp

@@ -12,6 +12,7 @@ kneering_add_gtest(test_rod_analytic SOURCES rod/test_rod_analytic.cpp LIBS knee
 kneering_add_gtest(test_rod_solver SOURCES rod/test_rod_solver.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_ring SOURCES ring/test_ring.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_rod_tangent SOURCES rod/test_rod_tangent.cpp LIBS kneering::core LABELS core)
+kneering_add_gtest(test_rod_lanes SOURCES rod/test_rod_lanes.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_ring_tangent SOURCES ring/test_ring_tangent.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_section_stress SOURCES rod/test_section_stress.cpp LIBS kneering::core LABELS core)
 kneering_add_gtest(test_text_file SOURCES common/test_text_file.cpp LIBS kneering::core LABELS core)

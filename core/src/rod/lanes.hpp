@@ -1,85 +1,157 @@
 #pragma once
-// Two doubles in one SIMD register (the GCC/Clang vector extension; SSE2 on
-// x86-64): two independent integrations of the shooting (two segments, or
-// two finite-difference columns) in one pass. Each lane computes exactly
-// what the double code computes, operation for operation (docs/SOLVER.md
-// "Two integrations a pass").
+// N doubles in one SIMD value (the GCC/Clang vector extension): N
+// independent integrations of the shooting (segments, or finite-difference
+// columns) in one pass. Each lane computes exactly what the double code
+// computes, operation for operation (docs/SOLVER.md "Integrations in
+// lanes"). Lanes<4> is two SSE2 registers on the x86-64 baseline and one
+// AVX register where the solver's AVX2 path runs (simd.hpp).
 #include <Eigen/Core>
 
 namespace kneering::rod {
 
-struct Lanes2 {
-  using V = double __attribute__((vector_size(16)));
-  V v = {0.0, 0.0};
+template <int N>
+struct VectorOf;
+template <>
+struct VectorOf<2> {
+  using type = double __attribute__((vector_size(16)));
+};
+template <>
+struct VectorOf<4> {
+  using type = double __attribute__((vector_size(32)));
+};
 
-  Lanes2() = default;
-  Lanes2(double x) : v{x, x} {}  // NOLINT(google-explicit-constructor): a constant in both lanes, as for double
-  Lanes2(double a, double b) : v{a, b} {}
-  static Lanes2 of(V x) {
-    Lanes2 r;
+template <int N>
+struct Lanes {
+  using V = typename VectorOf<N>::type;
+  V v = {};
+
+  Lanes() = default;
+  Lanes(double x) { v = V{} + x; }  // NOLINT(google-explicit-constructor): a constant in all lanes, as for double
+  static Lanes of(V x) {
+    Lanes r;
     r.v = x;
     return r;
   }
   double lane(int i) const { return v[i]; }
+  void set(int i, double x) { v[i] = x; }
 
-  Lanes2& operator+=(const Lanes2& o) {
+  Lanes& operator+=(const Lanes& o) {
     v += o.v;
     return *this;
   }
-  Lanes2& operator-=(const Lanes2& o) {
+  Lanes& operator-=(const Lanes& o) {
     v -= o.v;
     return *this;
   }
-  Lanes2& operator*=(const Lanes2& o) {
+  Lanes& operator*=(const Lanes& o) {
     v *= o.v;
     return *this;
   }
-  Lanes2& operator/=(const Lanes2& o) {
+  Lanes& operator/=(const Lanes& o) {
     v /= o.v;
     return *this;
   }
 };
 
-inline Lanes2 operator-(const Lanes2& a) { return Lanes2::of(-a.v); }
-inline Lanes2 operator+(Lanes2 a, const Lanes2& b) { return a += b; }
-inline Lanes2 operator-(Lanes2 a, const Lanes2& b) { return a -= b; }
-inline Lanes2 operator*(Lanes2 a, const Lanes2& b) { return a *= b; }
-inline Lanes2 operator/(Lanes2 a, const Lanes2& b) { return a /= b; }
-inline Lanes2 operator+(const Lanes2& a, double b) { return a + Lanes2(b); }
-inline Lanes2 operator+(double a, const Lanes2& b) { return Lanes2(a) + b; }
-inline Lanes2 operator-(const Lanes2& a, double b) { return a - Lanes2(b); }
-inline Lanes2 operator-(double a, const Lanes2& b) { return Lanes2(a) - b; }
-inline Lanes2 operator*(const Lanes2& a, double b) { return a * Lanes2(b); }
-inline Lanes2 operator*(double a, const Lanes2& b) { return Lanes2(a) * b; }
-inline Lanes2 operator/(const Lanes2& a, double b) { return a / Lanes2(b); }
-inline Lanes2 operator/(double a, const Lanes2& b) { return Lanes2(a) / b; }
+template <int N>
+inline Lanes<N> operator-(const Lanes<N>& a) {
+  return Lanes<N>::of(-a.v);
+}
+template <int N>
+inline Lanes<N> operator+(Lanes<N> a, const Lanes<N>& b) {
+  return a += b;
+}
+template <int N>
+inline Lanes<N> operator-(Lanes<N> a, const Lanes<N>& b) {
+  return a -= b;
+}
+template <int N>
+inline Lanes<N> operator*(Lanes<N> a, const Lanes<N>& b) {
+  return a *= b;
+}
+template <int N>
+inline Lanes<N> operator/(Lanes<N> a, const Lanes<N>& b) {
+  return a /= b;
+}
+template <int N>
+inline Lanes<N> operator+(const Lanes<N>& a, double b) {
+  return a + Lanes<N>(b);
+}
+template <int N>
+inline Lanes<N> operator+(double a, const Lanes<N>& b) {
+  return Lanes<N>(a) + b;
+}
+template <int N>
+inline Lanes<N> operator-(const Lanes<N>& a, double b) {
+  return a - Lanes<N>(b);
+}
+template <int N>
+inline Lanes<N> operator-(double a, const Lanes<N>& b) {
+  return Lanes<N>(a) - b;
+}
+template <int N>
+inline Lanes<N> operator*(const Lanes<N>& a, double b) {
+  return a * Lanes<N>(b);
+}
+template <int N>
+inline Lanes<N> operator*(double a, const Lanes<N>& b) {
+  return Lanes<N>(a) * b;
+}
+template <int N>
+inline Lanes<N> operator/(const Lanes<N>& a, double b) {
+  return a / Lanes<N>(b);
+}
+template <int N>
+inline Lanes<N> operator/(double a, const Lanes<N>& b) {
+  return Lanes<N>(a) / b;
+}
 
-// A dual number (dual.hpp) in each of two lanes: two Jacobian-vector
-// products' integrations in one pass.
+// A dual number (dual.hpp) in each of N lanes: N Jacobian-vector products'
+// integrations in one pass.
+template <int N>
 struct DualLanes {
-  Lanes2 v, d;
+  Lanes<N> v, d;
   DualLanes() = default;
   DualLanes(double x) : v(x) {}  // NOLINT(google-explicit-constructor): a constant, as for double
-  DualLanes(const Lanes2& value, const Lanes2& slope) : v(value), d(slope) {}
+  DualLanes(const Lanes<N>& value, const Lanes<N>& slope) : v(value), d(slope) {}
   DualLanes& operator+=(const DualLanes& o) {
     v += o.v;
     d += o.d;
     return *this;
   }
 };
-inline DualLanes operator+(DualLanes a, const DualLanes& b) { return a += b; }
-inline DualLanes operator-(const DualLanes& a, const DualLanes& b) { return {a.v - b.v, a.d - b.d}; }
-inline DualLanes operator*(const Lanes2& a, const DualLanes& b) { return {a * b.v, a * b.d}; }
-inline DualLanes operator*(double a, const DualLanes& b) { return {a * b.v, a * b.d}; }
+template <int N>
+inline DualLanes<N> operator+(DualLanes<N> a, const DualLanes<N>& b) {
+  return a += b;
+}
+template <int N>
+inline DualLanes<N> operator-(const DualLanes<N>& a, const DualLanes<N>& b) {
+  return {a.v - b.v, a.d - b.d};
+}
+template <int N>
+inline DualLanes<N> operator*(const Lanes<N>& a, const DualLanes<N>& b) {
+  return {a * b.v, a * b.d};
+}
+template <int N>
+inline DualLanes<N> operator*(double a, const DualLanes<N>& b) {
+  return {a * b.v, a * b.d};
+}
+
+template <class T>
+inline constexpr bool kIsLanes = false;
+template <int N>
+inline constexpr bool kIsLanes<Lanes<N>> = true;
+template <int N>
+inline constexpr bool kIsLanes<DualLanes<N>> = true;
 
 }  // namespace kneering::rod
 
 namespace Eigen {
-template <>
-struct NumTraits<kneering::rod::DualLanes> : NumTraits<double> {
-  using Real = kneering::rod::DualLanes;
-  using NonInteger = kneering::rod::DualLanes;
-  using Nested = kneering::rod::DualLanes;
+template <int N>
+struct NumTraits<kneering::rod::DualLanes<N>> : NumTraits<double> {
+  using Real = kneering::rod::DualLanes<N>;
+  using NonInteger = kneering::rod::DualLanes<N>;
+  using Nested = kneering::rod::DualLanes<N>;
   using Literal = double;
   enum {
     IsComplex = 0,
@@ -91,11 +163,11 @@ struct NumTraits<kneering::rod::DualLanes> : NumTraits<double> {
     MulCost = 2
   };
 };
-template <>
-struct NumTraits<kneering::rod::Lanes2> : NumTraits<double> {
-  using Real = kneering::rod::Lanes2;
-  using NonInteger = kneering::rod::Lanes2;
-  using Nested = kneering::rod::Lanes2;
+template <int N>
+struct NumTraits<kneering::rod::Lanes<N>> : NumTraits<double> {
+  using Real = kneering::rod::Lanes<N>;
+  using NonInteger = kneering::rod::Lanes<N>;
+  using Nested = kneering::rod::Lanes<N>;
   using Literal = double;
   enum {
     IsComplex = 0,
@@ -107,12 +179,12 @@ struct NumTraits<kneering::rod::Lanes2> : NumTraits<double> {
     MulCost = 1
   };
 };
-template <typename Op>
-struct ScalarBinaryOpTraits<kneering::rod::Lanes2, double, Op> {
-  using ReturnType = kneering::rod::Lanes2;
+template <int N, typename Op>
+struct ScalarBinaryOpTraits<kneering::rod::Lanes<N>, double, Op> {
+  using ReturnType = kneering::rod::Lanes<N>;
 };
-template <typename Op>
-struct ScalarBinaryOpTraits<double, kneering::rod::Lanes2, Op> {
-  using ReturnType = kneering::rod::Lanes2;
+template <int N, typename Op>
+struct ScalarBinaryOpTraits<double, kneering::rod::Lanes<N>, Op> {
+  using ReturnType = kneering::rod::Lanes<N>;
 };
 }  // namespace Eigen

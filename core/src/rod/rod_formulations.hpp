@@ -106,17 +106,21 @@ struct QuaternionRod {
   // along the slopes in the same pass, linearized by hand (the template in
   // dual numbers cost 2.9 double evaluations). Chosen over the template for
   // these two scalars; their values equal each other's bit for bit.
-  static State<double> rhs(double s, const State<double>& x, const RodCoefficients& c) { return written(x, c); }
+  static State<double> rhs(double /*s*/, const State<double>& x, const RodCoefficients& c) { return written(x, c); }
   static State<Dual> rhs(double /*s*/, const State<Dual>& x, const RodCoefficients& c) {
     return written_dual<double>(x, c);
   }
-  static State<DualLanes> rhs(double /*s*/, const State<DualLanes>& x, const RodCoefficients& c) {
-    return written_dual<Lanes2>(x, c);
+  template <int N>
+  static State<DualLanes<N>> rhs(double /*s*/, const State<DualLanes<N>>& x, const RodCoefficients& c) {
+    return written_dual<Lanes<N>>(x, c);
   }
   template <class T, class D>
   static State<D> written_dual(const State<D>& x, const RodCoefficients& c);
-  // Two states at once, each lane as the double one (lanes.hpp).
-  static State<Lanes2> rhs(double s, const State<Lanes2>& x, const RodCoefficients& c) { return written(x, c); }
+  // N states at once, each lane as the double one (lanes.hpp).
+  template <int N>
+  static State<Lanes<N>> rhs(double /*s*/, const State<Lanes<N>>& x, const RodCoefficients& c) {
+    return written(x, c);
+  }
   template <class T>
   static State<T> written(const State<T>& x, const RodCoefficients& c);
 

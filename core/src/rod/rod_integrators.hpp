@@ -16,11 +16,10 @@ namespace kneering::rod {
 
 // States of lanes (lanes.hpp) are stepped in plain loops over their entries.
 template <class V>
-inline constexpr bool kPlainLoops =
-    std::is_same_v<typename V::Scalar, Lanes2> || std::is_same_v<typename V::Scalar, DualLanes>;
+inline constexpr bool kPlainLoops = kIsLanes<typename V::Scalar>;
 
 // One classical RK4 step of size h from (s, x).
-// H (and so the step) may be a Lanes2: one step size per lane.
+// H (and so the step) may be a Lanes<N>: one step size per lane.
 template <class V, class Rhs, class Step = double>
 V rk4_step(const Rhs& f, double s, const V& x, Step h) {
   if constexpr (kPlainLoops<V>) {  // the same sums, in plain loops

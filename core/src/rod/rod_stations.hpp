@@ -2,6 +2,7 @@
 // The solved centreline in SI units: stations between the shooting nodes
 // (Shooter::sample, docs/SOLVER.md "Stations") and the end loads.
 #include <algorithm>
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -33,19 +34,26 @@ void sample_solution(const Shooter<F>& sh, const Eigen::VectorXd& x, int min_sta
     sol.shape.pop_back();
     station(sh.node_s(i), Shooter<F>::node(x, i));
   };
-  std::vector<std::pair<double, Vec13>> second;  // the second segment of a pair, in order
+  constexpr int W = Shooter<F>::kWidth;
+  std::array<std::vector<std::pair<double, Vec13>>, W> later;  // lanes 1 .. W - 1 of a group, in order
+  const int width = sh.group_width();
   for (int i = 0; i + 1 < sh.nodes();) {
     if constexpr (Shooter<F>::kLanes) {
-      if (i + 2 < sh.nodes()) {  // two segments a pass (lanes.hpp)
-        second.clear();
-        sh.sample_pair(
-            i, per, Shooter<F>::node(x, i), Shooter<F>::node(x, i + 1), c,
-            [&](double s, const Vec13& state) { station(s, state); },
-            [&](double s, const Vec13& state) { second.emplace_back(s, state); });
+      const int count = std::min(width, sh.nodes() - 1 - i);
+      if (count > 1) {  // group_width() segments a pass (lanes.hpp)
+        for (auto& v : later) v.clear();
+        sh.sample_group(width, i, count, per, x, c, [&](int lane, double s, const Vec13& state) {
+          if (lane == 0)
+            station(s, state);
+          else
+            later[lane].emplace_back(s, state);
+        });
         end_at_node(i + 1);
-        for (const auto& [s, state] : second) station(s, state);
-        end_at_node(i + 2);
-        i += 2;
+        for (int l = 1; l < count; ++l) {
+          for (const auto& [s, state] : later[l]) station(s, state);
+          end_at_node(i + l + 1);
+        }
+        i += count;
         continue;
       }
     }

@@ -27,6 +27,7 @@
 #include "lanes.hpp"
 #include "rod_integrators.hpp"
 #include "shooting_normalization.hpp"
+#include "simd.hpp"
 
 namespace kneering {
 
@@ -106,25 +107,47 @@ class Shooter {
     return integrate(a, b, steps, x, c, [](double, const State<S>&) {});
   }
 
-  // Two integrations in one pass (lanes.hpp), each as integrate<double> would
-  // do it: lane j from x_j over [a_j, b_j]. Only where the right-hand side
-  // does not depend on s (the quaternion formulation).
+  // Several integrations in one pass (lanes.hpp), each as integrate<double>
+  // would do it: lane j from its own state over its own [a_j, b_j]. Only
+  // where the right-hand side does not depend on s (the quaternion
+  // formulation). A group of fewer repeats its last lane in the others.
   static constexpr bool kLanes = std::is_same_v<F, QuaternionRod>;
-  static State<Lanes2> pack(const Vec13& x0, const Vec13& x1) {
-    State<Lanes2> y;
-    for (int j = 0; j < kStateSize; ++j) y(j) = Lanes2(x0(j), x1(j));
+  // Lanes a pass: 2 on the x86-64 baseline (one SSE2 register), 4 with AVX2.
+  static constexpr int kBaselineWidth = 2, kAvx2Width = 4, kWidth = kAvx2Width;
+  int group_width() const { return simd_avx2() ? kAvx2Width : kBaselineWidth; }
+  template <int W>
+  using Wide = Lanes<W>;
+  // Lane j from get(min(j, count - 1)).
+  template <int W, class Get>
+  static State<Wide<W>> pack(int count, Get&& get) {
+    State<Wide<W>> y;
+    for (int l = 0; l < W; ++l) {
+      const Vec13 x = get(std::min(l, count - 1));
+      for (int j = 0; j < kStateSize; ++j) y(j).set(l, x(j));
+    }
     return y;
   }
-  static Vec13 unpack(const State<Lanes2>& y, int lane) {
+  template <int W>
+  static Vec13 unpack(const State<Wide<W>>& y, int lane) {
     Vec13 x;
     for (int j = 0; j < kStateSize; ++j) x(j) = y(j).lane(lane);
     return x;
   }
-  // The step of each lane's integrate(a_j, b_j, steps); visit(k, y) after step k (of 0 .. steps - 1).
-  template <class Visit>
-  State<Lanes2> integrate_lanes(const Lanes2& h, int steps, State<Lanes2> x, const RodCoefficients& c, bool order6,
-                                Visit&& visit) const {
-    const auto f = [&c](const auto&, const State<Lanes2>& y) { return F::rhs(0.0, y, c); };
+  // The step of each lane's integrate(a_j, b_j, steps) for segments i .. i + count - 1.
+  template <int W>
+  Wide<W> steps_of(int i, int count, int steps) const {
+    Wide<W> h;
+    for (int l = 0; l < W; ++l) {
+      const int k = i + std::min(l, count - 1);
+      h.set(l, (s_[k + 1] - s_[k]) / steps);
+    }
+    return h;
+  }
+  // visit(k, y) after step k (of 0 .. steps - 1).
+  template <int W, class Visit>
+  State<Wide<W>> integrate_lanes(const Wide<W>& h, int steps, State<Wide<W>> x, const RodCoefficients& c, bool order6,
+                                 Visit&& visit) const {
+    const auto f = [&c](const auto&, const State<Wide<W>>& y) { return F::rhs(0.0, y, c); };
     for (int k = 0; k < steps; ++k) {
       if (order6)
         x = extrapolation6_step(f, 0.0, x, h);
@@ -134,59 +157,45 @@ class Shooter {
     }
     return x;
   }
-  Lanes2 step_of(double a0, double b0, double a1, double b1, int steps) const {
-    return Lanes2((b0 - a0) / steps, (b1 - a1) / steps);
-  }
-  // Ends of the segments i = 0 .. m - 2 from the nodes of x, two at a time.
+  // Ends of the segments i = 0 .. m - 2 from the nodes of x.
   void segment_ends(const Eigen::VectorXd& x, const RodCoefficients& c, std::vector<Vec13>& ends) const {
-    const int steps = o_.steps_per_segment;
     ends.resize(m_ - 1);
-    int i = 0;
-    if constexpr (kLanes)
-      for (; i + 2 < m_; i += 2) {
-        const State<Lanes2> y =
-            integrate_lanes(step_of(s_[i], s_[i + 1], s_[i + 1], s_[i + 2], steps), steps,
-                            pack(node(x, i), node(x, i + 1)), c, false, [](int, const State<Lanes2>&) {});
-        ends[i] = unpack(y, 0);
-        ends[i + 1] = unpack(y, 1);
-      }
-    for (; i + 1 < m_; ++i) ends[i] = integrate<double>(s_[i], s_[i + 1], steps, Vec13(node(x, i)), c);
+    if constexpr (kLanes) {
+      if (simd_avx2())
+        segment_ends_avx2(x, c, ends);
+      else
+        segment_ends_lanes<kBaselineWidth>(x, c, ends);
+    } else {
+      for (int i = 0; i + 1 < m_; ++i)
+        ends[i] = integrate<double>(s_[i], s_[i + 1], o_.steps_per_segment, node(x, i), c);
+    }
   }
-  // sample() of segments i and i + 1 in one pass: visit0 and visit1 get each
-  // lane's (s, state) as sample() would give them.
-  template <class Visit0, class Visit1>
-  void sample_pair(int i, int steps, const Vec13& x0, const Vec13& x1, const RodCoefficients& c, Visit0&& visit0,
-                   Visit1&& visit1) const {
-    const double a0 = s_[i], b0 = s_[i + 1], a1 = s_[i + 1], b1 = s_[i + 2];
-    const bool order6 = o_.integrator == Integrator::Extrapolation8 && 2 * steps >= 5 * o_.steps_per_segment;
-    const double h0 = (b0 - a0) / steps, h1 = (b1 - a1) / steps;
-    integrate_lanes(Lanes2(h0, h1), steps, pack(x0, x1), c, order6, [&](int k, const State<Lanes2>& y) {
-      // sample(): a + (k + 1) h by order 6, else integrate()'s (a + k h) + h
-      visit0(order6 ? a0 + (k + 1) * h0 : (a0 + k * h0) + h0, unpack(y, 0));
-      visit1(order6 ? a1 + (k + 1) * h1 : (a1 + k * h1) + h1, unpack(y, 1));
-    });
+  // sample() of segments i .. i + count - 1 (count <= width, a group_width())
+  // in one pass: visit(lane, s, state) gets each lane's stations as sample()
+  // would give them.
+  template <class Visit>
+  void sample_group(int width, int i, int count, int steps, const Eigen::VectorXd& x, const RodCoefficients& c,
+                    Visit&& visit) const {
+    if (width == kAvx2Width)
+      sample_group_avx2(i, count, steps, x, c, visit);
+    else
+      sample_group_lanes<kBaselineWidth>(i, count, steps, x, c, visit);
   }
   // d(end of segment i)/d(x_i) by forward differences (columns of Phi_i) from its end.
   void fd_columns(int i, const Vec13& xi, const Vec13& end, const RodCoefficients& c, Mat13& phi) const {
-    const int steps = o_.steps_per_segment;
-    std::array<Vec13, kStateSize> xp;
-    std::array<double, kStateSize> hs;
-    for (int j = 0; j < kStateSize; ++j) {
-      xp[j] = xi;
-      hs[j] = o_.fd_step * std::max(1.0, std::abs(xi(j)));
-      xp[j](j) += hs[j];
-    }
-    int j = 0;
     if constexpr (kLanes) {
-      const Lanes2 h = step_of(s_[i], s_[i + 1], s_[i], s_[i + 1], steps);
-      for (; j + 1 < kStateSize; j += 2) {
-        const State<Lanes2> y =
-            integrate_lanes(h, steps, pack(xp[j], xp[j + 1]), c, false, [](int, const State<Lanes2>&) {});
-        phi.col(j) = (unpack(y, 0) - end) / hs[j];
-        phi.col(j + 1) = (unpack(y, 1) - end) / hs[j + 1];
+      if (simd_avx2())
+        fd_columns_avx2(i, xi, end, c, phi);
+      else
+        fd_columns_lanes<kBaselineWidth>(i, xi, end, c, phi);
+    } else {
+      for (int j = 0; j < kStateSize; ++j) {
+        Vec13 xp = xi;
+        const double hj = fd_step(xi, j);
+        xp(j) += hj;
+        phi.col(j) = (integrate<double>(s_[i], s_[i + 1], o_.steps_per_segment, xp, c) - end) / hj;
       }
     }
-    for (; j < kStateSize; ++j) phi.col(j) = (integrate<double>(s_[i], s_[i + 1], steps, xp[j], c) - end) / hs[j];
   }
 
   template <class S>
@@ -275,51 +284,16 @@ class Shooter {
   };
   DualResidual evaluate_dual(const Eigen::VectorXd& x, const Eigen::VectorXd& v, double lambda) const {
     const RodCoefficients c = at_load(n_, lambda);
-    const auto seed = [](const Vec13& a, const Vec13& d) {
-      State<Dual> y;
-      for (int j = 0; j < kStateSize; ++j) y(j) = Dual(a(j), d(j));
-      return y;
-    };
-    const auto split = [](const State<Dual>& y, Vec13& value, Vec13& slope) {
-      for (int j = 0; j < kStateSize; ++j) {
-        value(j) = y(j).v;
-        slope(j) = y(j).d;
-      }
-    };
     DualResidual out;
     out.value.C.resize(m_ - 1);
     out.slope.C.resize(m_ - 1);
-    Vec13 end, d_end;
-    const int steps = o_.steps_per_segment;
-    for (int i = 0; i + 1 < m_; ++i) {
-      if constexpr (kLanes) {
-        if (i + 2 < m_) {  // segments i and i + 1 in the two lanes
-          State<DualLanes> y;
-          for (int j = 0; j < kStateSize; ++j)
-            y(j) = DualLanes(Lanes2(x(kStateSize * i + j), x(kStateSize * (i + 1) + j)),
-                             Lanes2(v(kStateSize * i + j), v(kStateSize * (i + 1) + j)));
-          const Lanes2 h = step_of(s_[i], s_[i + 1], s_[i + 1], s_[i + 2], steps);
-          const auto f = [&c](const auto&, const State<DualLanes>& z) { return F::rhs(0.0, z, c); };
-          for (int k = 0; k < steps; ++k)
-            y = o_.integrator == Integrator::Extrapolation8 ? extrapolation8_step(f, 0.0, y, h)
-                                                            : rk4_step(f, 0.0, y, h);
-          for (int lane = 0; lane < 2; ++lane, ++i) {
-            for (int j = 0; j < kStateSize; ++j) {
-              end(j) = y(j).v.lane(lane);
-              d_end(j) = y(j).d.lane(lane);
-            }
-            out.value.C[i] = end - node(x, i + 1);
-            out.slope.C[i] = d_end - node(v, i + 1);
-            out.value.norm = std::max(out.value.norm, out.value.C[i].cwiseAbs().maxCoeff());
-          }
-          --i;
-          continue;
-        }
-      }
-      split(integrate<Dual>(s_[i], s_[i + 1], steps, seed(node(x, i), node(v, i)), c), end, d_end);
-      out.value.C[i] = end - node(x, i + 1);
-      out.slope.C[i] = d_end - node(v, i + 1);
-      out.value.norm = std::max(out.value.norm, out.value.C[i].cwiseAbs().maxCoeff());
+    if constexpr (kLanes) {
+      if (simd_avx2())
+        dual_ends_avx2(x, v, c, out);
+      else
+        dual_ends_lanes<kBaselineWidth>(x, v, c, out);
+    } else {
+      for (int i = 0; i + 1 < m_; ++i) dual_end(i, x, v, c, out);
     }
     split(boundary<Dual>(seed(node(x, 0), node(v, 0)), seed(node(x, m_ - 1), node(v, m_ - 1)), c, lambda), out.value.g,
           out.slope.g);
@@ -376,6 +350,132 @@ class Shooter {
   const ShootingOptions& options() const { return o_; }
 
  private:
+  double fd_step(const Vec13& xi, int j) const { return o_.fd_step * std::max(1.0, std::abs(xi(j))); }
+  static State<Dual> seed(const Vec13& a, const Vec13& d) {
+    State<Dual> y;
+    for (int j = 0; j < kStateSize; ++j) y(j) = Dual(a(j), d(j));
+    return y;
+  }
+  static void split(const State<Dual>& y, Vec13& value, Vec13& slope) {
+    for (int j = 0; j < kStateSize; ++j) {
+      value(j) = y(j).v;
+      slope(j) = y(j).d;
+    }
+  }
+  // Segment i of evaluate_dual in doubles.
+  void dual_end(int i, const Eigen::VectorXd& x, const Eigen::VectorXd& v, const RodCoefficients& c,
+                DualResidual& out) const {
+    Vec13 end, d_end;
+    split(integrate<Dual>(s_[i], s_[i + 1], o_.steps_per_segment, seed(node(x, i), node(v, i)), c), end, d_end);
+    out.value.C[i] = end - node(x, i + 1);
+    out.slope.C[i] = d_end - node(v, i + 1);
+    out.value.norm = std::max(out.value.norm, out.value.C[i].cwiseAbs().maxCoeff());
+  }
+
+  // The lanes' passes (W segments or columns at a time), and each again
+  // compiled for AVX2 with everything it calls inlined into it (flatten):
+  // the same operations in wider registers, so the same numbers bit for bit.
+  template <int W>
+  void segment_ends_lanes(const Eigen::VectorXd& x, const RodCoefficients& c, std::vector<Vec13>& ends) const {
+    const int steps = o_.steps_per_segment;
+    for (int i = 0; i + 1 < m_; i += W) {
+      const int count = std::min(W, m_ - 1 - i);
+      if (count == 1) {  // a lone segment in doubles (cheaper than a group of one)
+        ends[i] = integrate<double>(s_[i], s_[i + 1], steps, node(x, i), c);
+        continue;
+      }
+      const State<Wide<W>> y =
+          integrate_lanes(steps_of<W>(i, count, steps), steps, pack<W>(count, [&](int l) { return node(x, i + l); }), c,
+                          false, [](int, const State<Wide<W>>&) {});
+      for (int l = 0; l < count; ++l) ends[i + l] = unpack<W>(y, l);
+    }
+  }
+  template <int W, class Visit>
+  void sample_group_lanes(int i, int count, int steps, const Eigen::VectorXd& x, const RodCoefficients& c,
+                          Visit& visit) const {
+    const bool order6 = o_.integrator == Integrator::Extrapolation8 && 2 * steps >= 5 * o_.steps_per_segment;
+    const Wide<W> h = steps_of<W>(i, count, steps);
+    integrate_lanes(h, steps, pack<W>(count, [&](int l) { return node(x, i + l); }), c, order6,
+                    [&](int k, const State<Wide<W>>& y) {
+                      for (int l = 0; l < count; ++l) {
+                        // sample(): a + (k + 1) h by order 6, else integrate()'s (a + k h) + h
+                        const double a = s_[i + l], hl = h.lane(l);
+                        visit(l, order6 ? a + (k + 1) * hl : (a + k * hl) + hl, unpack<W>(y, l));
+                      }
+                    });
+  }
+  template <int W>
+  void fd_columns_lanes(int i, const Vec13& xi, const Vec13& end, const RodCoefficients& c, Mat13& phi) const {
+    const int steps = o_.steps_per_segment;
+    const Wide<W> h((s_[i + 1] - s_[i]) / steps);
+    for (int j = 0; j < kStateSize; j += W) {
+      const int count = std::min(W, kStateSize - j);
+      if (count == 1) {
+        Vec13 xp = xi;
+        xp(j) += fd_step(xi, j);
+        phi.col(j) = (integrate<double>(s_[i], s_[i + 1], steps, xp, c) - end) / fd_step(xi, j);
+        continue;
+      }
+      const State<Wide<W>> y = integrate_lanes(h, steps,
+                                               pack<W>(count,
+                                                       [&](int l) {
+                                                         Vec13 xp = xi;
+                                                         xp(j + l) += fd_step(xi, j + l);
+                                                         return xp;
+                                                       }),
+                                               c, false, [](int, const State<Wide<W>>&) {});
+      for (int l = 0; l < count; ++l) phi.col(j + l) = (unpack<W>(y, l) - end) / fd_step(xi, j + l);
+    }
+  }
+  template <int W>
+  void dual_ends_lanes(const Eigen::VectorXd& x, const Eigen::VectorXd& v, const RodCoefficients& c,
+                       DualResidual& out) const {
+    using DW = DualLanes<W>;
+    const int steps = o_.steps_per_segment;
+    const auto f = [&c](const auto&, const State<DW>& z) { return F::rhs(0.0, z, c); };
+    for (int i = 0; i + 1 < m_; i += W) {
+      const int count = std::min(W, m_ - 1 - i);
+      if (count == 1) {
+        dual_end(i, x, v, c, out);
+        continue;
+      }
+      const State<Wide<W>> xv = pack<W>(count, [&](int l) { return node(x, i + l); });
+      const State<Wide<W>> dv = pack<W>(count, [&](int l) { return node(v, i + l); });
+      State<DW> y;
+      for (int j = 0; j < kStateSize; ++j) y(j) = DW(xv(j), dv(j));
+      const Wide<W> h = steps_of<W>(i, count, steps);
+      for (int k = 0; k < steps; ++k)
+        y = o_.integrator == Integrator::Extrapolation8 ? extrapolation8_step(f, 0.0, y, h) : rk4_step(f, 0.0, y, h);
+      for (int l = 0; l < count; ++l) {
+        Vec13 end, d_end;
+        for (int j = 0; j < kStateSize; ++j) {
+          end(j) = y(j).v.lane(l);
+          d_end(j) = y(j).d.lane(l);
+        }
+        out.value.C[i + l] = end - node(x, i + l + 1);
+        out.slope.C[i + l] = d_end - node(v, i + l + 1);
+        out.value.norm = std::max(out.value.norm, out.value.C[i + l].cwiseAbs().maxCoeff());
+      }
+    }
+  }
+  KNEERING_AVX2 void segment_ends_avx2(const Eigen::VectorXd& x, const RodCoefficients& c,
+                                       std::vector<Vec13>& ends) const {
+    segment_ends_lanes<kAvx2Width>(x, c, ends);
+  }
+  template <class Visit>
+  KNEERING_AVX2 void sample_group_avx2(int i, int count, int steps, const Eigen::VectorXd& x, const RodCoefficients& c,
+                                       Visit& visit) const {
+    sample_group_lanes<kAvx2Width>(i, count, steps, x, c, visit);
+  }
+  KNEERING_AVX2 void fd_columns_avx2(int i, const Vec13& xi, const Vec13& end, const RodCoefficients& c,
+                                     Mat13& phi) const {
+    fd_columns_lanes<kAvx2Width>(i, xi, end, c, phi);
+  }
+  KNEERING_AVX2 void dual_ends_avx2(const Eigen::VectorXd& x, const Eigen::VectorXd& v, const RodCoefficients& c,
+                                    DualResidual& out) const {
+    dual_ends_lanes<kAvx2Width>(x, v, c, out);
+  }
+
   const Normalized& n_;
   const ShootingOptions& o_;
   int m_;

@@ -1,0 +1,107 @@
+// The shooting's integrations in lanes (docs/SOLVER.md "Integrations in
+// lanes"): the AVX2 passes (four segments or finite-difference columns at a
+// time) and the baseline passes (two, a lone one in doubles) give the same
+// numbers bit for bit. The groups fall differently for each node count, so
+// a segment integrated in a lane on one path is integrated alone in doubles,
+// or in another lane, on the other: equality here is the lanes' claim that
+// each lane computes what the double code computes, operation for operation.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "kneering/rod/rod_problem.hpp"
+#include "kneering/rod/simd.hpp"
+
+using namespace kneering;
+using Eigen::Vector3d;
+
+namespace {
+
+// Curved in two planes, twisted, with distributed force and moment, a
+// clamped root and a tip under force and moment with a prescribed Z.
+RodProblem general_problem(double tip_z) {
+  RodProblem p;
+  p.length = 1.0;
+  p.curvature = Vector3d(0.3, -0.4, 1.1);
+  p.stiffness = {2e3, 0.45, 0.6, 1.0};
+  p.distributed_force = Vector3d(0.2, -0.5, 0.3);
+  p.distributed_moment = Vector3d(0.05, 0.1, -0.08);
+  p.reference_frame = Eigen::AngleAxisd(0.3, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  p.root = RodEnd::clamped(Vector3d::Zero(), p.reference_frame);
+  p.tip = RodEnd::free(Vector3d(0.4, -0.9, 0.0), Vector3d(0.1, 0.2, -0.3));
+  p.tip.position[2] = tip_z;
+  p.load_steps = 3;
+  return p;
+}
+
+struct Run {
+  RodSolution solution;
+  ShootingSystem system;
+};
+
+// The solve with its tangent in Z and 100 stations, and C, DC at a point off the solution.
+Run run(const ShootingOptions& o, bool baseline) {
+  force_simd_baseline(baseline);
+  const double dz = 1e-4;
+  const RodProblem p = general_problem(0.15), minus = general_problem(0.15 - dz), plus = general_problem(0.15 + dz);
+  RodSolveRequest req;
+  req.min_stations = 100;
+  req.tangent = RodTangentRequest{&minus, &plus, dz, nullptr};
+  Run r;
+  r.solution = solve_rod(p, o, req);
+  if (r.solution.summary.IsSolutionUsable()) {
+    const Eigen::VectorXd off = r.solution.unknowns + 1e-3 * Eigen::VectorXd::Ones(r.solution.unknowns.size());
+    r.system = shooting_system(p, o, Formulation::Quaternion, off);
+  }
+  force_simd_baseline(false);
+  return r;
+}
+
+void expect_identical(const Run& a, const Run& b, const std::string& what) {
+  ASSERT_TRUE(a.solution.summary.IsSolutionUsable()) << what << ": " << a.solution.summary.message;
+  ASSERT_TRUE(b.solution.summary.IsSolutionUsable()) << what << ": " << b.solution.summary.message;
+  EXPECT_EQ(a.solution.summary.iterations, b.solution.summary.iterations) << what;
+  EXPECT_TRUE(a.solution.unknowns == b.solution.unknowns) << what;
+  ASSERT_TRUE(a.solution.tangent.converged) << what << ": " << a.solution.tangent.message;
+  EXPECT_TRUE(a.solution.tangent.unknowns == b.solution.tangent.unknowns) << what;
+  EXPECT_EQ(a.solution.tangent.products, b.solution.tangent.products) << what;
+  ASSERT_EQ(a.solution.shape.size(), b.solution.shape.size()) << what;
+  for (size_t k = 0; k < a.solution.shape.size(); ++k) {
+    const RodStation &x = a.solution.shape[k], &y = b.solution.shape[k];
+    EXPECT_EQ(x.s, y.s) << what << ", station " << k;
+    EXPECT_TRUE(x.position == y.position && x.frame == y.frame && x.force == y.force && x.moment == y.moment &&
+                x.curvature == y.curvature)
+        << what << ", station " << k;
+  }
+  EXPECT_TRUE(a.system.C == b.system.C) << what;
+  EXPECT_TRUE(a.system.DC == b.system.DC) << what;
+}
+
+TEST(Lanes, Avx2AndBaselinePassesAgreeBitForBit) {
+  RecordProperty("avx2", simd_avx2() ? "yes" : "no (both runs take the baseline passes)");
+  for (const Integrator integrator : {Integrator::Extrapolation8, Integrator::RK4})
+    for (const JacobianKind jacobian : {JacobianKind::FiniteDifference, JacobianKind::Variational})
+      for (const int nodes : {2, 3, 4, 5, 6, 8, 9, 13}) {
+        ShootingOptions o;
+        o.nodes = nodes;
+        o.integrator = integrator;
+        o.jacobian = jacobian;
+        o.steps_per_segment = integrator == Integrator::RK4 ? 12 : 4;
+        const std::string what = std::string(integrator == Integrator::RK4 ? "rk4" : "extrapolation8") +
+                                 (jacobian == JacobianKind::Variational ? ", variational" : ", fd") + ", " +
+                                 std::to_string(nodes) + " nodes";
+        expect_identical(run(o, false), run(o, true), what);
+      }
+}
+
+// The switch itself: forcing the baseline turns the AVX2 passes off, and
+// releasing it gives the processor's choice back.
+TEST(Lanes, TheBaselineCanBeForced) {
+  const bool native = simd_avx2();
+  force_simd_baseline(true);
+  EXPECT_FALSE(simd_avx2());
+  force_simd_baseline(false);
+  EXPECT_EQ(simd_avx2(), native);
+}
+
+}  // namespace
