@@ -9,6 +9,8 @@
 
 #include <Eigen/Geometry>
 
+#include "kneering/common/units.hpp"
+#include "kneering/design/assessment.hpp"
 #include "kneering/rod/rod_problem.hpp"
 #include "kneering/rod/simd.hpp"
 
@@ -92,6 +94,31 @@ TEST(Lanes, Avx2AndBaselinePassesAgreeBitForBit) {
                                  std::to_string(nodes) + " nodes";
         expect_identical(run(o, false), run(o, true), what);
       }
+}
+
+// The design review of the Table 4 ring on the bio knee (the ring's solves
+// with their tangents, the stations' stresses, the knee's forces) on both
+// paths: every row the same.
+TEST(Lanes, ADesignReviewIsTheSameOnBothPaths) {
+  RingDesign d;  // Table 4: steel, R 76.2 mm, b 6.35 mm, h 0.635 mm
+  d.knee = KneeJoint::Bio;
+  AssessOptions o;
+  for (int deg = 0; deg <= 120; deg += 5) o.thetas.push_back(deg_to_rad(deg));
+  force_simd_baseline(true);
+  const DesignAssessment base = assess_design(d, o);
+  force_simd_baseline(false);
+  const DesignAssessment wide = assess_design(d, o);
+  ASSERT_TRUE(base.solved() && wide.solved());
+  ASSERT_EQ(base.rows.size(), wide.rows.size());
+  for (size_t i = 0; i < base.rows.size(); ++i) {
+    const AssessRow &a = base.rows[i], &b = wide.rows[i];
+    EXPECT_TRUE(a.Xe == b.Xe && a.dXe_dtheta == b.dXe_dtheta && a.sigma_max == b.sigma_max && a.tau_max == b.tau_max &&
+                a.von_mises_max == b.von_mises_max && a.d_tau_a == b.d_tau_a && a.d_f_n == b.d_f_n &&
+                a.d_f_theta == b.d_f_theta)
+        << rad_to_deg(a.theta) << " deg";
+  }
+  EXPECT_EQ(base.yield_safety_factor, wide.yield_safety_factor);
+  EXPECT_EQ(base.verdict, wide.verdict);
 }
 
 // The switch itself: forcing the baseline turns the AVX2 passes off, and
