@@ -13,28 +13,14 @@
 #include "kneering/design/assessment.hpp"
 #include "kneering/rod/rod_problem.hpp"
 #include "kneering/rod/simd.hpp"
+#include "rod/general_problem.hpp"
 
 using namespace kneering;
 using Eigen::Vector3d;
 
 namespace {
 
-// Curved in two planes, twisted, with distributed force and moment, a
-// clamped root and a tip under force and moment with a prescribed Z.
-RodProblem general_problem(double tip_z) {
-  RodProblem p;
-  p.length = 1.0;
-  p.curvature = Vector3d(0.3, -0.4, 1.1);
-  p.stiffness = {2e3, 0.45, 0.6, 1.0};
-  p.distributed_force = Vector3d(0.2, -0.5, 0.3);
-  p.distributed_moment = Vector3d(0.05, 0.1, -0.08);
-  p.reference_frame = Eigen::AngleAxisd(0.3, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  p.root = RodEnd::clamped(Vector3d::Zero(), p.reference_frame);
-  p.tip = RodEnd::free(Vector3d(0.4, -0.9, 0.0), Vector3d(0.1, 0.2, -0.3));
-  p.tip.position[2] = tip_z;
-  p.load_steps = 3;
-  return p;
-}
+using kneering::rod_tests::general_problem;
 
 struct Run {
   RodSolution solution;

@@ -9,6 +9,7 @@
 
 #include "kneering/common/errors.hpp"
 #include "kneering/rod/rod_problem.hpp"
+#include "rod/general_problem.hpp"
 
 using namespace kneering;
 using Eigen::Matrix3d;
@@ -17,23 +18,7 @@ using Eigen::Vector3d;
 namespace {
 constexpr double pi = std::numbers::pi;
 
-// A curved, twisted 3D problem with every kind of load: initial curvature
-// in two planes, distributed force and moment, a tip force and moment, and
-// a prescribed tip Z. Normalized by L = 1, EI33 = 1.
-RodProblem general_problem() {
-  RodProblem p;
-  p.length = 1.0;
-  p.curvature = Vector3d(0.3, -0.4, 1.1);
-  p.stiffness = {2e3, 0.45, 0.6, 1.0};
-  p.distributed_force = Vector3d(0.2, -0.5, 0.3);
-  p.distributed_moment = Vector3d(0.05, 0.1, -0.08);
-  p.reference_frame = Eigen::AngleAxisd(0.3, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  p.root = RodEnd::clamped(Vector3d::Zero(), p.reference_frame);
-  p.tip = RodEnd::free(Vector3d(0.4, -0.9, 0.0), Vector3d(0.1, 0.2, -0.3));
-  p.tip.position[2] = 0.15;
-  p.load_steps = 3;
-  return p;
-}
+using kneering::rod_tests::general_problem;
 
 // Pinned root (orientation free, zero moment), clamped displaced tip.
 RodProblem pinned_root_problem() {
