@@ -84,7 +84,13 @@ void BM_DesignGrid1120(benchmark::State& state) {
   }
 }
 // {jobs, also time 1120 separate assessments}
-BENCHMARK(BM_DesignGrid1120)->Args({0, 1})->Args({0, 0})->Args({1, 0})->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_DesignGrid1120)
+    ->Args({0, 1})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 // Population x tolerance corners (issue 28): the example population (6
 // subjects, one over a recorded walk) x the 32 corners of 5 tolerances on the
