@@ -2,10 +2,8 @@
 function(kneering_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
   # The solver's 32-byte lanes (core/src/rod/lanes.hpp) never cross a call
-  # between differently compiled code: GCC's note on their ABI is moot.
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    target_compile_options(${target} PRIVATE -Wno-psabi)
-  endif()
+  # between differently compiled code: the compilers' note on their ABI is moot.
+  target_compile_options(${target} PRIVATE -Wno-psabi)
 endfunction()
 
 # kneering_sanitize(target): ASan + UBSan when KNEERING_SANITIZE is on.

@@ -16,8 +16,11 @@
 namespace kneering::rod {
 
 inline constexpr int kStateSize = 13;
+// States of lanes (lanes.hpp) are not over-aligned by Eigen: a Lanes<4> is
+// 32-byte aligned by itself, beyond the 16 Eigen asks for without AVX
+// (Clang refuses an alignment below the type's own).
 template <class S>
-using State = Eigen::Matrix<S, kStateSize, 1>;
+using State = Eigen::Matrix<S, kStateSize, 1, kIsLanes<S> ? Eigen::DontAlign : 0>;
 template <class S>
 using Vec3 = Eigen::Matrix<S, 3, 1>;
 template <class S>
