@@ -5,6 +5,12 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every multiply and add rounded on its own, also in the solver's AVX-512
+# copy (AVX-512F has fused multiply-adds, and compilers contract by default):
+# the lanes give the double code's numbers bit for bit (docs/SOLVER.md
+# "Integrations in lanes"). Without FMA in the target this changes nothing.
+add_compile_options(-ffp-contract=off)
+add_link_options(-ffp-contract=off)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

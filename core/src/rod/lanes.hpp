@@ -19,6 +19,10 @@ template <>
 struct VectorOf<4> {
   using type = double __attribute__((vector_size(32)));
 };
+template <>
+struct VectorOf<8> {
+  using type = double __attribute__((vector_size(64)));
+};
 
 template <int N>
 struct Lanes {

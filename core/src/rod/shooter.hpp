@@ -112,9 +112,12 @@ class Shooter {
   // where the right-hand side does not depend on s (the quaternion
   // formulation). A group of fewer repeats its last lane in the others.
   static constexpr bool kLanes = std::is_same_v<F, QuaternionRod>;
-  // Lanes a pass: 2 on the x86-64 baseline (one SSE2 register), 4 with AVX2.
-  static constexpr int kBaselineWidth = 2, kAvx2Width = 4, kWidth = kAvx2Width;
-  int group_width() const { return simd_avx2() ? kAvx2Width : kBaselineWidth; }
+  // Lanes a pass: 2 on the x86-64 baseline (one SSE2 register), 4 with AVX2, 8 with AVX-512.
+  static constexpr int kBaselineWidth = 2, kAvx2Width = 4, kAvx512Width = 8, kWidth = kAvx512Width;
+  int group_width() const {
+    const SimdPath p = simd_path();
+    return p == SimdPath::Avx512 ? kAvx512Width : p == SimdPath::Avx2 ? kAvx2Width : kBaselineWidth;
+  }
   template <int W>
   using Wide = Lanes<W>;
   // Lane j from get(min(j, count - 1)).
@@ -161,7 +164,10 @@ class Shooter {
   void segment_ends(const Eigen::VectorXd& x, const RodCoefficients& c, std::vector<Vec13>& ends) const {
     ends.resize(m_ - 1);
     if constexpr (kLanes) {
-      if (simd_avx2())
+      const SimdPath path = simd_path();
+      if (path == SimdPath::Avx512)
+        segment_ends_avx512(x, c, ends);
+      else if (path == SimdPath::Avx2)
         segment_ends_avx2(x, c, ends);
       else
         segment_ends_lanes<kBaselineWidth>(x, c, ends);
@@ -176,7 +182,9 @@ class Shooter {
   template <class Visit>
   void sample_group(int width, int i, int count, int steps, const Eigen::VectorXd& x, const RodCoefficients& c,
                     Visit&& visit) const {
-    if (width == kAvx2Width)
+    if (width == kAvx512Width)
+      sample_group_avx512(i, count, steps, x, c, visit);
+    else if (width == kAvx2Width)
       sample_group_avx2(i, count, steps, x, c, visit);
     else
       sample_group_lanes<kBaselineWidth>(i, count, steps, x, c, visit);
@@ -184,7 +192,10 @@ class Shooter {
   // d(end of segment i)/d(x_i) by forward differences (columns of Phi_i) from its end.
   void fd_columns(int i, const Vec13& xi, const Vec13& end, const RodCoefficients& c, Mat13& phi) const {
     if constexpr (kLanes) {
-      if (simd_avx2())
+      const SimdPath path = simd_path();
+      if (path == SimdPath::Avx512)
+        fd_columns_avx512(i, xi, end, c, phi);
+      else if (path == SimdPath::Avx2)
         fd_columns_avx2(i, xi, end, c, phi);
       else
         fd_columns_lanes<kBaselineWidth>(i, xi, end, c, phi);
@@ -288,7 +299,10 @@ class Shooter {
     out.value.C.resize(m_ - 1);
     out.slope.C.resize(m_ - 1);
     if constexpr (kLanes) {
-      if (simd_avx2())
+      const SimdPath path = simd_path();
+      if (path == SimdPath::Avx512)
+        dual_ends_avx512(x, v, c, out);
+      else if (path == SimdPath::Avx2)
         dual_ends_avx2(x, v, c, out);
       else
         dual_ends_lanes<kBaselineWidth>(x, v, c, out);
@@ -474,6 +488,24 @@ class Shooter {
   KNEERING_AVX2 void dual_ends_avx2(const Eigen::VectorXd& x, const Eigen::VectorXd& v, const RodCoefficients& c,
                                     DualResidual& out) const {
     dual_ends_lanes<kAvx2Width>(x, v, c, out);
+  }
+
+  KNEERING_AVX512 void segment_ends_avx512(const Eigen::VectorXd& x, const RodCoefficients& c,
+                                           std::vector<Vec13>& ends) const {
+    segment_ends_lanes<kAvx512Width>(x, c, ends);
+  }
+  template <class Visit>
+  KNEERING_AVX512 void sample_group_avx512(int i, int count, int steps, const Eigen::VectorXd& x,
+                                           const RodCoefficients& c, Visit& visit) const {
+    sample_group_lanes<kAvx512Width>(i, count, steps, x, c, visit);
+  }
+  KNEERING_AVX512 void fd_columns_avx512(int i, const Vec13& xi, const Vec13& end, const RodCoefficients& c,
+                                         Mat13& phi) const {
+    fd_columns_lanes<kAvx512Width>(i, xi, end, c, phi);
+  }
+  KNEERING_AVX512 void dual_ends_avx512(const Eigen::VectorXd& x, const Eigen::VectorXd& v, const RodCoefficients& c,
+                                        DualResidual& out) const {
+    dual_ends_lanes<kAvx512Width>(x, v, c, out);
   }
 
   const Normalized& n_;
