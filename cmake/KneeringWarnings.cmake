@@ -1,7 +1,7 @@
 # kneering_warnings(target): the project's warning set, for our own code only.
 function(kneering_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
-  # The solver's 32-byte lanes (core/src/rod/lanes.hpp) never cross a call
+  # The solver's 32- and 64-byte lanes (core/src/rod/lanes.hpp) never cross a call
   # between differently compiled code: the compilers' note on their ABI is moot.
   target_compile_options(${target} PRIVATE -Wno-psabi)
 endfunction()

@@ -3,8 +3,9 @@
 // independent integrations of the shooting (segments, or finite-difference
 // columns) in one pass. Each lane computes exactly what the double code
 // computes, operation for operation (docs/SOLVER.md "Integrations in
-// lanes"). Lanes<4> is two SSE2 registers on the x86-64 baseline and one
-// AVX register where the solver's AVX2 path runs (simd.hpp).
+// lanes"): Lanes<2> in one SSE2 register on the x86-64 baseline, Lanes<4>
+// and Lanes<8> in one AVX or AVX-512 register in the solver's AVX2 and
+// AVX-512 copies (simd.hpp).
 #include <Eigen/Core>
 
 namespace kneering::rod {

@@ -16,9 +16,9 @@
 namespace kneering::rod {
 
 inline constexpr int kStateSize = 13;
-// States of lanes (lanes.hpp) are not over-aligned by Eigen: a Lanes<4> is
-// 32-byte aligned by itself, beyond the 16 Eigen asks for without AVX
-// (Clang refuses an alignment below the type's own).
+// States of lanes (lanes.hpp) are not over-aligned by Eigen: a Lanes<4> or
+// Lanes<8> is 32 or 64 bytes aligned by itself, beyond the 16 Eigen asks for
+// without AVX (Clang refuses an alignment below the type's own).
 template <class S>
 using State = Eigen::Matrix<S, kStateSize, 1, kIsLanes<S> ? Eigen::DontAlign : 0>;
 template <class S>
